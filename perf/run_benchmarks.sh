@@ -12,7 +12,8 @@
 #    < 1 s on 2 cores) and per Kocurek-Tangler hover trim, on 1 and 2 threads.
 #  - rotorcraft_bench_proximity: Embree BVH build / refit and proximity / crossing queries per
 #    second on tip-vortex geometries.
-#  - rotorcraft_bench_free_wake: one free-wake relaxation sweep and a free-wake trim of the model
+#  - rotorcraft_bench_free_wake: one free-wake iteration (relaxation, age integration) with the
+#    Biot-Savart share, and a free-wake trim of the model
 #    rotor, on 1 and 2 threads.
 # Usage: perf/run_benchmarks.sh [trim|wake|wakeinflow|proximity|freewake|all] [extra flags]
 set -euo pipefail

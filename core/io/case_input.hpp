@@ -102,8 +102,8 @@ struct Operating {
 };
 
 enum class InflowModel { uniform, linear, prescribed_wake, free_wake };
-// Free-wake solver (inflow.model = free_wake): relaxation of the periodic wake (core/wake/
-// free_wake); the seed's age integration is not available yet.
+// Free-wake solver (inflow.model = free_wake, core/wake/free_wake): relaxation of the periodic
+// wake, or the seed's integration of the distortion along the wake age.
 enum class FreeWakeSolver { relaxation, age_integration };
 enum class WakeGeometry { rigid, two_stage, landgrebe, kocurek_tangler };
 // Far wake past inflow.wake.turns: automatic = cylinder in hover and axial flight (mu < 0.01),
@@ -147,9 +147,29 @@ struct Wake {
   // blade passage) for free_wake, none for prescribed_wake; 0: none.
   double core_growth_deg = unset;
   double grown_core_over_R = 0.25;
+  // ... or, for free_wake when core_growth_deg is not given, from the intersection ages (seed
+  // section 3.1): phi_b starts core_growth_increment_deg after the first blade-vortex
+  // intersection and propagates up the vortex at core_growth_rate (V_b, age per unit time).
+  double core_growth_increment_deg = 90.0;
+  double core_growth_rate = 0.0;
+  // Free-wake iterations (relaxation sweeps, or age-integration iterations) per geometry update;
+  // relaxation factor omega (not given: 0.5 for relaxation, 1 for age integration).
   int free_iterations = 150;
-  double free_relaxation = 0.5;
+  double free_relaxation = unset;
   double free_tolerance = 5e-4;
+  // age_integration: m revolutions of distorted wake (0: until the wake is 2 R behind), the
+  // near-element radius of the near / far economy, boundary updating (front and rear, sides)
+  // and general updating intervals in wake age.
+  int free_turns = 0;
+  double near_radius_over_R = 0.3;
+  double boundary_update_deg = 90.0;
+  double side_update_deg = 45.0;
+  double general_update_deg = 180.0;
+  // Lifting-surface correction of close blade-vortex encounters (seed section 3.1): tip-vortex
+  // segments within lifting_surface_cutoff_chords local chords of a blade point have their
+  // induced velocity there multiplied by L_ls / L_ll (core/wake/vortex_encounter.hpp).
+  bool lifting_surface = false;
+  double lifting_surface_cutoff_chords = 3.0;
 };
 
 struct Inflow {

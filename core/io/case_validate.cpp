@@ -498,6 +498,8 @@ void validate_inflow(const Inflow& f) {
     in_range(w.core_growth_deg, 0.0, 36000.0, kw + "core_growth_deg",
              "age of the core growth in degrees (0: none)", false, true);
   positive(w.grown_core_over_R, kw + "grown_core_over_R", "grown tip-vortex core / R");
+  in_range(w.lifting_surface_cutoff_chords, 0.0, 100.0, kw + "lifting_surface_cutoff_chords",
+           "distance of the corrected encounters in local chords", true, true);
   in_range(w.f_nw, 0.0, 1.0, kw + "f_nw", "near-wake tip line fraction", false, true);
   in_range(w.rollup_deg, 0.0, 3600.0, kw + "rollup_deg", "rolling-up wake extent in degrees",
            false, true);
@@ -632,13 +634,23 @@ void validate(const Case& c) {
   }
   if (c.inflow.model == InflowModel::free_wake) {
     const Wake& w = c.inflow.wake;
-    if (w.solver != FreeWakeSolver::relaxation)
-      fail("inflow.wake.solver", to_string(w.solver),
-           "age_integration is not available yet; the free wake uses relaxation");
-    at_least(w.free_iterations, 1, "inflow.wake.free_iterations", "relaxation sweeps");
-    in_range(w.free_relaxation, 0.0, 1.0, "inflow.wake.free_relaxation",
-             "relaxation factor omega", true, true);
+    at_least(w.free_iterations, 1, "inflow.wake.free_iterations",
+             "relaxation sweeps or age-integration iterations");
+    if (is_set(w.free_relaxation))
+      in_range(w.free_relaxation, 0.0, 1.0, "inflow.wake.free_relaxation",
+               "relaxation factor omega", true, true);
     positive(w.free_tolerance, "inflow.wake.free_tolerance", "rms node change / R");
+    in_range(w.core_growth_increment_deg, 0.0, 3600.0, "inflow.wake.core_growth_increment_deg",
+             "age increment after the first intersection in degrees", false, true);
+    in_range(w.core_growth_rate, 0.0, 10.0, "inflow.wake.core_growth_rate",
+             "propagation rate V_b of the core growth up the vortex", false, true);
+    int_range(w.free_turns, 0, w.turns, "inflow.wake.free_turns",
+              "revolutions of distorted wake (0: automatic), at most inflow.wake.turns");
+    in_range(w.near_radius_over_R, 0.0, 100.0, "inflow.wake.near_radius_over_R",
+             "near-element radius / R", false, true);
+    positive(w.boundary_update_deg, "inflow.wake.boundary_update_deg", "age interval in deg");
+    positive(w.side_update_deg, "inflow.wake.side_update_deg", "age interval in deg");
+    positive(w.general_update_deg, "inflow.wake.general_update_deg", "age interval in deg");
   }
   if ((c.inflow.model == InflowModel::prescribed_wake ||
        c.inflow.model == InflowModel::free_wake) &&

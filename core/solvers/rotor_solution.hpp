@@ -47,6 +47,9 @@ struct SolveInfo {
   bool wake_geometry_failed = false;    // free wake: the relaxation did not settle (the trim
                                         // stops: relaxing again at every iteration is futile)
   std::vector<double> geometry_history; // free wake: rms change of the tip vortices per update
+  std::vector<double> free_wake_history; // free wake: rms node change / R of every sweep or
+                                         // iteration, all geometry updates in turn
+  double free_wake_interactions = 0;     // free wake: Biot-Savart segment-point evaluations
   std::string message;
 };
 

@@ -10,7 +10,9 @@
 #include <Eigen/LU>
 
 #include "core/solvers/rotor_solver.hpp"
+#include "core/wake/blade_vortex.hpp"
 #include "core/wake/free_wake.hpp"
+#include "core/wake/vortex_encounter.hpp"
 #include "core/wake/vortex_lattice.hpp"
 
 namespace rotorcraft::solvers {
@@ -137,9 +139,7 @@ std::shared_ptr<const RotorSolver::WakeInfluence> RotorSolver::build_wake(
   }
   o.tip_core = w.core_radius_over_R;
   const bool free = case_.inflow.model == io::InflowModel::free_wake;
-  o.core_growth_age = io::is_set(w.core_growth_deg) ? w.core_growth_deg * pi / 180.0
-                      : free ? 2.0 * pi / m.blades + 0.5 * pi
-                             : 0.0;
+  o.core_growth_age = io::is_set(w.core_growth_deg) ? w.core_growth_deg * pi / 180.0 : 0.0;
   o.grown_core = w.grown_core_over_R;
   o.inboard_core = w.inboard_core_over_R;
   o.tip = k;
@@ -148,6 +148,14 @@ std::shared_ptr<const RotorSolver::WakeInfluence> RotorSolver::build_wake(
   o.flap_hinge = m.flap.e;
   o.tip_nodes = std::move(tip_nodes);
   o.convection = {f.mu_x, f.mu_y, f.mu_z};
+  if (free && !io::is_set(w.core_growth_deg)) {
+    // Free wake: the core growth starts a fixed increment after the first blade-vortex
+    // intersection of this geometry and propagates up the vortex at V_b (seed section 3.1).
+    const auto bv = wake::blade_vortex_passages(o, m.root_cutout, 0.0);
+    o.core_growth_ages = wake::growth_ages_from_intersections(
+        bv.intersection_age, w.core_growth_increment_deg * pi / 180.0, w.core_growth_rate,
+        o.turns);
+  }
   auto out = std::make_shared<WakeInfluence>();
   out->K1 = k.K1;
   out->K2 = k.K2;
@@ -160,6 +168,13 @@ std::shared_ptr<const RotorSolver::WakeInfluence> RotorSolver::build_wake(
   std::vector<double> r;
   for (const auto& p : m.points) r.push_back(p.r);
   out->C = wake::blade_influence(o, r);
+  if (w.lifting_surface) {
+    std::vector<double> chord;
+    for (const auto& p : m.points) chord.push_back(p.chord);
+    wake::EncounterCorrection e;
+    e.cutoff_chords = w.lifting_surface_cutoff_chords;
+    wake::correct_vortex_encounters(o, r, chord, e, out->C);
+  }
   return out;
 }
 
@@ -371,16 +386,34 @@ void RotorSolver::solve_wake(const rotor::FlightCondition& f, const Monitor& mon
       // Free wake: relax the tip vortices for the present circulation, from the last free
       // geometry (or the prescribed start), then converge the circulation on it; done when
       // successive free geometries differ by less than 5 x free_tolerance (rms, / R).
-      wake::FreeWakeOptions fo;
-      fo.max_iterations = w.free_iterations;
-      fo.relaxation = w.free_relaxation;
-      fo.tolerance = w.free_tolerance;
       wake::LatticeOptions start = *wake_->options;
       start.flap = flap_angles();  // the blade tip where the vortex leaves, this solution's
       const int J = start.azimuth_steps;
       const std::vector<double> far(gamma_used_.data(), gamma_used_.data() + J);
-      const auto fr = wake::relax_tip_vortex(start, far, fo, monitor);
+      wake::FreeWakeResult fr;
+      if (w.solver == io::FreeWakeSolver::age_integration) {
+        wake::AgeIntegrationOptions ao;
+        ao.max_iterations = w.free_iterations;
+        ao.relaxation = io::is_set(w.free_relaxation) ? w.free_relaxation : 1.0;
+        ao.tolerance = w.free_tolerance;
+        ao.free_turns = w.free_turns;
+        ao.near_radius = w.near_radius_over_R;
+        ao.boundary_update_deg = w.boundary_update_deg;
+        ao.side_update_deg = w.side_update_deg;
+        ao.general_update_deg = w.general_update_deg;
+        fr = wake::integrate_tip_vortex_age(start, far, ao, monitor);
+      } else {
+        wake::FreeWakeOptions fo;
+        fo.max_iterations = w.free_iterations;
+        fo.relaxation = io::is_set(w.free_relaxation) ? w.free_relaxation : 0.5;
+        fo.tolerance = w.free_tolerance;
+        fo.free_turns = w.free_turns;
+        fr = wake::relax_tip_vortex(start, far, fo, monitor);
+      }
       info.free_wake_iterations += fr.iterations;
+      info.free_wake_history.insert(info.free_wake_history.end(), fr.history.begin(),
+                                    fr.history.end());
+      info.free_wake_interactions += fr.interactions;
       if (fr.status != SolverStatus::converged) {
         // Reported at once (a geometry that does not settle would otherwise be relaxed again
         // at every geometry update and trim iteration).

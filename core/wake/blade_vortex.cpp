@@ -79,4 +79,24 @@ BladeVortexPassages blade_vortex_passages(const LatticeOptions& o, double r_root
   return out;
 }
 
+std::vector<double> growth_ages_from_intersections(const std::vector<double>& intersection_age,
+                                                   double increment, double rate, int turns) {
+  const int J = static_cast<int>(intersection_age.size());
+  double youngest = INFINITY;
+  for (double a : intersection_age)
+    if (std::isfinite(a)) youngest = std::min(youngest, a);
+  if (!std::isfinite(youngest)) return {};
+  const double dpsi = 2.0 * std::numbers::pi / J;
+  std::vector<double> ages(J);
+  for (int l = 0; l < J; ++l) {
+    double front = INFINITY;
+    for (int s = 0; s < J * std::max(turns, 1); ++s) {
+      const double a = intersection_age[static_cast<std::size_t>(((l - s) % J + J) % J)];
+      if (std::isfinite(a)) front = std::min(front, a + increment + (1.0 - rate) * s * dpsi);
+    }
+    ages[l] = std::max(front, youngest);
+  }
+  return ages;
+}
+
 }  // namespace rotorcraft::wake

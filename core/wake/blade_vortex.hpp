@@ -30,4 +30,14 @@ struct BladeVortexPassages {
 BladeVortexPassages blade_vortex_passages(const LatticeOptions& o, double r_root,
                                           double max_miss, double min_age = -1.0);
 
+// Core-growth ages phi_b(psi_l) (seed section 3.1) from the intersection ages: the growth starts
+// `increment` (rad) after the first intersection and then propagates up the tip vortex at
+// V_b = `rate` (age per unit time), so a front started at time psi_l - s is at age
+// phi_inter(psi_l - s) + increment + (1 - V_b) s at psi_l; phi_b is the youngest such front
+// over the last `turns` revolutions, and not younger than the youngest intersection (a front
+// propagating faster than the vortex ages would otherwise reach the blade). Empty when no
+// azimuth has an intersection (no growth).
+std::vector<double> growth_ages_from_intersections(const std::vector<double>& intersection_age,
+                                                   double increment, double rate, int turns);
+
 }  // namespace rotorcraft::wake

@@ -1,13 +1,66 @@
 #include "core/wake/free_wake.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
 #include "core/common/error.hpp"
 #include "core/common/parallel.hpp"
+#include "core/wake/free_wake_detail.hpp"
 
 namespace rotorcraft::wake {
+namespace {
+Point3 add3(const Point3& a, const Point3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+}  // namespace
+
+namespace detail {
+
+LatticeOptions node_field(const LatticeOptions& o) {
+  LatticeOptions field = o;
+  field.near_steps = 0;
+  field.reference_bound = true;
+  return field;
+}
+
+Point3 local_induction(const LatticeOptions& o, const std::vector<Point3>& nodes,
+                       const std::vector<double>& gamma, int l, int k) {
+  const int J = o.azimuth_steps, K = o.turns * J;
+  if (k <= 0 || k >= K) return {0.0, 0.0, 0.0};
+  const Point3& p0 = nodes[node_at(J, K, l, k - 1)];
+  const Point3& p1 = nodes[node_at(J, K, l, k)];
+  const Point3& p2 = nodes[node_at(J, K, l, k + 1)];
+  const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+  const double b[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
+  const double ab[3] = {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+  const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const double nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  const double nab = std::sqrt(ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2]);
+  const double length = 0.5 * (na + nb);
+  const double dpsi = 2.0 * std::numbers::pi / J;
+  const double core = tip_core_at(o, l, k * dpsi);
+  if (!(na > 0 && nb > 0 && nab > 0) || length <= core) return {0.0, 0.0, 0.0};
+  // kappa b = 2 (a x b) / (|a| |b| |a + b|) (circle through the three nodes).
+  const double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                       a[0] * b[1] - a[1] * b[0]};
+  const double g = gamma[static_cast<std::size_t>(((l - k) % J + J) % J)];
+  const double f =
+      g / (4.0 * std::numbers::pi) * std::log(length / core) * 2.0 / (na * nb * nab);
+  return {f * c[0], f * c[1], f * c[2]};
+}
+
+double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes) {
+  const int J = o.azimuth_steps, K = o.turns * J;
+  double descent = 0.0;
+  if (K >= J) {
+    for (int l = 0; l < J; ++l)
+      descent += nodes[node_at(J, K, l, K - J)][2] - nodes[node_at(J, K, l, K)][2];
+    descent /= J * 2.0 * std::numbers::pi;
+  }
+  return std::max(descent - o.convection.mu_z, 0.0);
+}
+
+}  // namespace detail
 
 FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<double>& gamma,
                                 const FreeWakeOptions& options, const Monitor& monitor) {
@@ -22,70 +75,66 @@ FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<doubl
   const std::size_t stride = static_cast<std::size_t>(K) + 1;
   auto at = [stride](int l, int k) { return static_cast<std::size_t>(l) * stride + k; };
 
-  // The velocity field uses the far-wake model for every blade (no near-wake unknowns).
-  LatticeOptions field = o;
-  field.near_steps = 0;
-  field.reference_bound = true;  // the nodes are off the blade: its bound vortex acts on them
+  LatticeOptions field = detail::node_field(o);
   auto nodes = std::make_shared<std::vector<Point3>>(J * stride);
   for (int l = 0; l < J; ++l)
     for (int k = 0; k <= K; ++k) (*nodes)[at(l, k)] = tip_node(o, l, k);
+  const std::vector<Point3> start = *nodes;
   const Point3 mu{o.convection.mu_x, -o.convection.mu_y, -o.convection.mu_z};
+  require(options.free_turns >= 0, "inflow.wake.free_turns", options.free_turns,
+          "0 (automatic) or the revolutions of distorted wake");
+  const int m = options.free_turns > 0
+                    ? std::min(options.free_turns, o.turns)
+                    : automatic_free_turns(std::hypot(o.convection.mu_x, o.convection.mu_y),
+                                           o.turns);
+  const int Km = m * J;
 
   FreeWakeResult result;
+  result.free_turns = m;
   std::vector<Point3> V(J * stride), next(J * stride);
+  std::atomic<double> interactions{0.0}, kernel_seconds{0.0};
   for (int it = 1; it <= options.max_iterations; ++it) {
     field.tip_nodes = nodes;
     // Velocity at every node from the wake seen at its own time psi_l.
     parallel_for(static_cast<std::size_t>(J), 1, [&](std::size_t begin, std::size_t end) {
-      std::vector<double> x(stride), y(stride), z(stride), u, v, w;
+      // Only the free revolutions move with their own velocity (ages 0 .. Km).
+      const std::size_t n = static_cast<std::size_t>(Km) + 1;
+      std::vector<double> x(n), y(n), z(n), u(n), v(n), w(n);
       for (std::size_t l = begin; l < end; ++l) {
-        for (int k = 0; k <= K; ++k) {
-          const Point3& p = (*nodes)[at(static_cast<int>(l), k)];
+        const int li = static_cast<int>(l);
+        for (int k = 0; k <= Km; ++k) {
+          const Point3& p = (*nodes)[at(li, k)];
           x[k] = p[0];
           y[k] = p[1];
           z[k] = p[2];
         }
         // Single precision with double accumulation (nbody.hpp: ~1e-6 relative) is ample for
         // the node velocities and twice as fast.
-        lattice_velocity(field, static_cast<int>(l), gamma, x, y, z, u, v, w, 1,
-                         wake_kernels::Precision::float32);
-        for (int k = 0; k <= K; ++k)
-          V[at(static_cast<int>(l), k)] = {mu[0] + u[k], mu[1] + v[k], mu[2] + w[k]};
-        // The straight segments next to a node induce nothing there, so the self-induction of
-        // the curved filament within one segment length of the node is missing; the local
-        // induction approximation restores it (binormal velocity Gamma kappa / (4 pi) ln(l / a),
-        // l the segment length, a the core radius; e.g. Saffman, Vortex Dynamics, section 11.2).
-        for (int k = 1; k < K; ++k) {
-          const int li = static_cast<int>(l);
-          const Point3& p0 = (*nodes)[at(li, k - 1)];
-          const Point3& p1 = (*nodes)[at(li, k)];
-          const Point3& p2 = (*nodes)[at(li, k + 1)];
-          const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
-          const double b[3] = {p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]};
-          const double ab[3] = {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-          const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-          const double nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-          const double nab = std::sqrt(ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2]);
-          const double length = 0.5 * (na + nb);
-          const bool grown = o.core_growth_age > 0.0 && k * dpsi >= o.core_growth_age;
-          const double core = grown ? o.grown_core : o.tip_core;
-          if (!(na > 0 && nb > 0 && nab > 0) || length <= core) continue;
-          // kappa b = 2 (a x b) / (|a| |b| |a + b|) (circle through the three nodes).
-          const double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                               a[0] * b[1] - a[1] * b[0]};
-          const double g = gamma[static_cast<std::size_t>(((li - k) % J + J) % J)];
-          const double f = g / (4.0 * std::numbers::pi) * std::log(length / core) * 2.0 /
-                           (na * nb * nab);
-          for (int d = 0; d < 3; ++d) V[at(li, k)][d] += f * c[d];
+        const LatticeField f = lattice_field(field, li, gamma);
+        {
+          const detail::KernelTimer timer(kernel_seconds);
+          f.velocity(x.data(), y.data(), z.data(), n, u.data(), v.data(), w.data(), 1,
+                     wake_kernels::Precision::float32, o.core);
         }
+        interactions += static_cast<double>(f.size() * n);
+        for (int k = 0; k <= Km; ++k)
+          V[at(li, k)] = add3({mu[0] + u[k], mu[1] + v[k], mu[2] + w[k]},
+                              detail::local_induction(o, *nodes, gamma, li, k));
       }
     });
     // March along the characteristics from the blade (age 0 is the blade tip, fixed).
     for (int l = 0; l < J; ++l) next[at(l, 0)] = wake_node(o, o.tip, l * dpsi, 0.0, o.tip_radius);
+    // Past the m free revolutions each filament keeps the shape of the start geometry.
     for (int k = 1; k <= K; ++k)
       for (int l = 0; l < J; ++l) {
         const int lp = (l + J - 1) % J;
         const Point3& a = next[at(lp, k - 1)];
+        if (k > Km) {
+          const Point3& s0 = start[at(lp, k - 1)];
+          const Point3& s1 = start[at(l, k)];
+          for (int c = 0; c < 3; ++c) next[at(l, k)][c] = a[c] + s1[c] - s0[c];
+          continue;
+        }
         const Point3& va = V[at(lp, k - 1)];
         const Point3& vb = V[at(l, k)];
         for (int c = 0; c < 3; ++c) next[at(l, k)][c] = a[c] + 0.5 * dpsi * (va[c] + vb[c]);
@@ -117,14 +166,9 @@ FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<doubl
       break;
     }
   }
-  // The far wake continues with the descent of the last stored turn: node (l, K) and
-  // (l, K - J) were created at the same azimuth, one revolution of age apart.
-  double descent = 0.0;
-  if (K >= J) {
-    for (int l = 0; l < J; ++l) descent += (*nodes)[at(l, K - J)][2] - (*nodes)[at(l, K)][2];
-    descent /= J * 2.0 * std::numbers::pi;
-  }
-  result.far_K2 = std::max(descent - o.convection.mu_z, 0.0);
+  result.far_K2 = detail::far_descent(o, *nodes);
+  result.interactions = interactions.load();
+  result.kernel_seconds = kernel_seconds.load();
   result.nodes = nodes;
   return result;
 }

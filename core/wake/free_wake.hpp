@@ -24,6 +24,7 @@ struct FreeWakeOptions {
   int max_iterations = 150;   // relaxation sweeps
   double relaxation = 0.5;    // omega: r <- r + omega (r_new - r)
   double tolerance = 5e-4;    // rms node change per sweep / R
+  int free_turns = 0;         // m, as AgeIntegrationOptions::free_turns (0 = automatic)
   int threads = 0;            // 0 = all cores (azimuths are the parallel tasks)
 };
 
@@ -32,8 +33,40 @@ struct FreeWakeResult {
   double far_K2 = 0;              // descent rate of the last stored turn (the far wake's K2)
   SolverStatus status = SolverStatus::max_iterations;
   int iterations = 0;
-  std::vector<double> history;    // rms node change per sweep
+  std::vector<double> history;    // rms node change per sweep (iteration)
+  double interactions = 0;        // segment-point Biot-Savart evaluations
+  double kernel_seconds = 0;      // thread-seconds in the Biot-Savart sums (all threads)
+  int free_turns = 0;             // revolutions of distorted wake (age integration: m)
 };
+
+// The seed's solver (Part I section 3.2, after Scully): the distortion integrated along the
+// wake age, D(psi, delta) = D(psi, delta - dpsi) + dpsi q, all azimuths per age step, for m
+// revolutions; downstream of the boundary (the age reached) each filament keeps its previous
+// shape, moved with the boundary node. Economy: the first evaluation at an element sums the
+// whole wake; later ones keep that far part and recompute only the tip-vortex segments that
+// were within near_radius, plus the wake created since (boundary updating re-sums everything
+// every boundary_update_deg of age at the front and rear of the disk and side_update_deg on
+// the sides). General updating every general_update_deg recomputes the velocity at all
+// elements upstream of the boundary and re-integrates them. Iterated to convergence.
+struct AgeIntegrationOptions {
+  int max_iterations = 20;
+  double relaxation = 1.0;       // r <- r + omega (r_new - r) after each iteration
+  double tolerance = 5e-4;       // rms node change per iteration / R
+  int free_turns = 0;            // m; 0 = automatic (automatic_free_turns)
+  double near_radius = 0.3;      // / R
+  double boundary_update_deg = 90.0;
+  double side_update_deg = 45.0;
+  double general_update_deg = 180.0;
+};
+
+// m of AgeIntegrationOptions::free_turns = 0: every stored turn in hover and axial flight (in-
+// plane mu < 0.02); in forward flight two revolutions (the seed's, for its model rotor), one
+// above mu = 1 / pi (a revolution carries the wake a diameter behind); at most turns.
+int automatic_free_turns(double mu, int turns);
+
+FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vector<double>& gamma,
+                                        const AgeIntegrationOptions& options,
+                                        const Monitor& monitor = {});
 
 // Relaxes the tip-vortex geometry of `o` (its tip_nodes, or the prescribed geometry when null,
 // as the start) for the far-wake strengths gamma (size J: the maximum bound circulation).

@@ -12,7 +12,7 @@
 namespace rotorcraft::wake {
 
 void LatticeSegments::add(const Point3& a, const Point3& b, double rc, int j0, double w0, int j1,
-                          double w1) {
+                          double w1, int age_step, int na, int nb, bool tip_side) {
   // A segment with two terms is stored as two coincident segments of one term each (the
   // influence assembly maps one unknown per segment end).
   for (const auto& [j, w] : {std::pair{j0, w0}, std::pair{j1, w1}}) {
@@ -22,7 +22,25 @@ void LatticeSegments::add(const Point3& a, const Point3& b, double rc, int j0, d
     core.push_back(rc);
     index.push_back(j);
     weight.push_back(w);
+    age.push_back(age_step);
+    node_a.push_back(na);
+    node_b.push_back(nb);
+    tip.push_back(tip_side ? 1 : 0);
   }
+}
+
+double tip_core_at(const LatticeOptions& o, int l, double phi) {
+  const int J = o.azimuth_steps;
+  const double age = o.core_growth_ages.empty()
+                         ? o.core_growth_age
+                         : o.core_growth_ages[static_cast<std::size_t>(((l % J) + J) % J)];
+  return age > 0.0 && phi >= age - 1e-9 ? o.grown_core : o.tip_core;
+}
+
+int tip_node_index(const LatticeOptions& o, int l, int k) {
+  const int J = o.azimuth_steps, K = o.turns * J;
+  if (!o.tip_nodes || k < 0 || k > K) return -1;
+  return (((l % J) + J) % J) * (K + 1) + k;
 }
 
 void inboard_sheet(LatticeOptions& o, double r_root, int strips) {
@@ -136,7 +154,7 @@ void add_cylinder(const LatticeOptions& o, LatticeSegments& s) {
       const int j1 = (j + 1) % J;
       const Point3 a{top[j1][0], top[j1][1], top[j1][2] + dz};
       const Point3 b{top[j][0], top[j][1], top[j][2] + dz};
-      s.add(a, b, o.tip_core, j1, 0.5 * N / n, j, 0.5 * N / n);
+      s.add(a, b, o.tip_core, j1, 0.5 * N / n, j, 0.5 * N / n, o.turns * J, -1, -1, true);
     }
   }
   // Axial tip vorticity (downward), N Gamma spread over the circumference, and the root vortex
@@ -147,8 +165,9 @@ void add_cylinder(const LatticeOptions& o, LatticeSegments& s) {
   const Point3 axis_bottom{axis_top[0], axis_top[1], cz - depth};
   for (int j = 0; j < J; ++j) {
     const Point3 b{top[j][0], top[j][1], top[j][2] - depth};
-    s.add(top[j], b, o.tip_core, j, static_cast<double>(N) / J, j, 0.0);
-    s.add(axis_bottom, axis_top, o.inboard_core, j, static_cast<double>(N) / J, j, 0.0);
+    s.add(top[j], b, o.tip_core, j, static_cast<double>(N) / J, j, 0.0, o.turns * J);
+    s.add(axis_bottom, axis_top, o.inboard_core, j, static_cast<double>(N) / J, j, 0.0,
+          o.turns * J);
   }
 }
 
@@ -161,6 +180,9 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l) {
   require(o.azimuth_steps >= 4 && o.azimuth_steps % o.blades == 0, "solution.azimuth_steps",
           o.azimuth_steps, "must be a multiple of the number of blades for the wake model");
   require(o.turns >= 1, "inflow.wake.turns", o.turns, "must be >= 1");
+  require(o.core_growth_ages.empty() ||
+              o.core_growth_ages.size() == static_cast<std::size_t>(o.azimuth_steps),
+          "core growth ages", o.core_growth_ages.size(), "empty or one per azimuth step");
   require(o.far_turns >= 0, "inflow.wake.far_turns", o.far_turns, "must be >= 0");
   require(o.near_steps == 0 || o.near_edges.size() >= 2, "near wake edges", o.near_edges.size(),
           "need at least two strip edges");
@@ -198,15 +220,16 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l) {
                                                                                    : 0.0}}) {
             if (w == 0.0) continue;
             const Point3 b0 = at(psi_m, p0, rb), b1 = at(psi_m, p1, rb);
-            if (k > 0) s.add(a0, b0, o.inboard_core, u0, 0.5 * w, u1, 0.5 * w);
-            s.add(b0, b1, o.near_core, u0, 0.5 * w, u1, 0.5 * w);
-            s.add(b1, a1, o.inboard_core, u0, 0.5 * w, u1, 0.5 * w);
-            s.add(a1, a0, o.near_core, u0, 0.5 * w, u1, 0.5 * w);
+            if (k > 0) s.add(a0, b0, o.inboard_core, u0, 0.5 * w, u1, 0.5 * w, k);
+            s.add(b0, b1, o.near_core, u0, 0.5 * w, u1, 0.5 * w, k);
+            s.add(b1, a1, o.inboard_core, u0, 0.5 * w, u1, 0.5 * w, k);
+            s.add(a1, a0, o.near_core, u0, 0.5 * w, u1, 0.5 * w, k);
           }
         }
         continue;
       }
       const Point3 tip0 = tip_node(o, lm, k), tip1 = tip_node(o, lm, k + 1);
+      const int n0 = tip_node_index(o, lm, k), n1 = tip_node_index(o, lm, k + 1);
       // Rings traversed front (inboard -> tip, the bound-vortex direction), tip side (toward
       // older wake), rear (tip -> inboard), inboard side (toward younger wake): a positive
       // Gamma lifts and trails the tip vortex with the right-hand rule. The tip sides of the
@@ -218,12 +241,12 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l) {
         total += w;
         const Point3 in0 = at_sheet(psi_m, p0, r.radius), in1 = at_sheet(psi_m, p1, r.radius);
         if (!(m == 0 && k == 0) || o.reference_bound)
-          s.add(in0, tip0, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w);
-        s.add(tip1, in1, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w);
-        s.add(in1, in0, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w);
+          s.add(in0, tip0, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w, k, -1, n0);
+        s.add(tip1, in1, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w, k, n1, -1);
+        s.add(in1, in0, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w, k);
       }
-      const bool grown = o.core_growth_age > 0.0 && p0 >= o.core_growth_age;
-      s.add(tip0, tip1, grown ? o.grown_core : o.tip_core, j0, 0.5 * total, j1, 0.5 * total);
+      s.add(tip0, tip1, tip_core_at(o, lm, p0), j0, 0.5 * total, j1, 0.5 * total, k, n0, n1,
+            true);
     }
   }
   if (o.far_model == FarModel::cylinder) add_cylinder(o, s);
@@ -327,58 +350,88 @@ std::vector<std::vector<double>> blade_influence(const LatticeOptions& o,
   return C;
 }
 
+LatticeField lattice_field(const LatticeOptions& o, int l, const std::vector<double>& gamma) {
+  require(gamma.size() == static_cast<std::size_t>(o.unknowns()), "gamma", gamma.size(),
+          "one value per lattice unknown (" + std::to_string(o.unknowns()) + ")");
+  const LatticeSegments s = build_lattice(o, l);
+  // Strengths, merging each run of coincident copies (LatticeSegments::add stores a segment of
+  // two unknowns as two copies) into the first: half the kernel work.
+  LatticeField f;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double g = s.weight[i] * gamma[static_cast<std::size_t>(s.index[i])];
+    const std::size_t kept = f.size();
+    const bool same = kept > 0 && s.ax[i] == f.ax[kept - 1] && s.ay[i] == f.ay[kept - 1] &&
+                      s.az[i] == f.az[kept - 1] && s.bx[i] == f.bx[kept - 1] &&
+                      s.by[i] == f.by[kept - 1] && s.bz[i] == f.bz[kept - 1] &&
+                      s.core[i] == f.core[kept - 1] && s.node_a[i] == f.node_a[kept - 1] &&
+                      s.node_b[i] == f.node_b[kept - 1];
+    if (same) {
+      f.strength[kept - 1] += g;
+      continue;
+    }
+    f.ax.push_back(s.ax[i]); f.ay.push_back(s.ay[i]); f.az.push_back(s.az[i]);
+    f.bx.push_back(s.bx[i]); f.by.push_back(s.by[i]); f.bz.push_back(s.bz[i]);
+    f.core.push_back(s.core[i]);
+    f.strength.push_back(g);
+    f.node_a.push_back(s.node_a[i]);
+    f.node_b.push_back(s.node_b[i]);
+    f.age.push_back(s.age[i]);
+  }
+  return f;
+}
+
+void LatticeField::refresh(const std::vector<Point3>& nodes, std::size_t i) {
+  if (node_a[i] >= 0) {
+    const Point3& p = nodes[static_cast<std::size_t>(node_a[i])];
+    ax[i] = p[0]; ay[i] = p[1]; az[i] = p[2];
+  }
+  if (node_b[i] >= 0) {
+    const Point3& p = nodes[static_cast<std::size_t>(node_b[i])];
+    bx[i] = p[0]; by[i] = p[1]; bz[i] = p[2];
+  }
+}
+
+void LatticeField::refresh(const std::vector<Point3>& nodes) {
+  for (std::size_t i = 0; i < size(); ++i) refresh(nodes, i);
+}
+
+void LatticeField::velocity(const double* x, const double* y, const double* z, std::size_t n,
+                            double* u, double* v, double* w, int threads,
+                            wake_kernels::Precision precision,
+                            const wake_kernels::CoreParameters& core_model) const {
+  wake_kernels::TargetPoints t;
+  t.x = {x, 1};
+  t.y = {y, 1};
+  t.z = {z, 1};
+  t.n = n;
+  wake_kernels::SegmentSet seg;
+  seg.ax = {ax.data(), 1}; seg.ay = {ay.data(), 1}; seg.az = {az.data(), 1};
+  seg.bx = {bx.data(), 1}; seg.by = {by.data(), 1}; seg.bz = {bz.data(), 1};
+  seg.gamma_a = {strength.data(), 1};
+  seg.core_radius = {core.data(), 1};
+  seg.n = size();
+  wake_kernels::VelocityField out{u, v, w, 1, n};
+  wake_kernels::NBodyOptions opt;
+  opt.core = core_model;
+  opt.threads = threads;
+  opt.precision = precision;
+  wake_kernels::induced_velocity(t, seg, out, opt);
+}
+
 void lattice_velocity(const LatticeOptions& o, int l, const std::vector<double>& gamma,
                       const std::vector<double>& x, const std::vector<double>& y,
                       const std::vector<double>& z, std::vector<double>& u,
                       std::vector<double>& v, std::vector<double>& w, int threads,
                       wake_kernels::Precision precision) {
-  require(gamma.size() == static_cast<std::size_t>(o.unknowns()), "gamma", gamma.size(),
-          "one value per lattice unknown (" + std::to_string(o.unknowns()) + ")");
   require(x.size() == y.size() && x.size() == z.size(), "field points", x.size(),
           "x, y and z must have the same length");
-  LatticeSegments s = build_lattice(o, l);
-  // Strengths, merging each run of coincident copies (LatticeSegments::add stores a segment of
-  // two unknowns as two copies) into the first: half the kernel work.
-  std::vector<double> strength;
-  strength.reserve(s.size());
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const double g = s.weight[i] * gamma[static_cast<std::size_t>(s.index[i])];
-    const bool same = kept > 0 && s.ax[i] == s.ax[kept - 1] && s.ay[i] == s.ay[kept - 1] &&
-                      s.az[i] == s.az[kept - 1] && s.bx[i] == s.bx[kept - 1] &&
-                      s.by[i] == s.by[kept - 1] && s.bz[i] == s.bz[kept - 1] &&
-                      s.core[i] == s.core[kept - 1];
-    if (same) {
-      strength[kept - 1] += g;
-      continue;
-    }
-    s.ax[kept] = s.ax[i]; s.ay[kept] = s.ay[i]; s.az[kept] = s.az[i];
-    s.bx[kept] = s.bx[i]; s.by[kept] = s.by[i]; s.bz[kept] = s.bz[i];
-    s.core[kept] = s.core[i];
-    strength.push_back(g);
-    ++kept;
-  }
+  const LatticeField f = lattice_field(o, l, gamma);
   const std::size_t P = x.size();
   u.assign(P, 0.0);
   v.assign(P, 0.0);
   w.assign(P, 0.0);
-  wake_kernels::TargetPoints t;
-  t.x = {x.data(), 1};
-  t.y = {y.data(), 1};
-  t.z = {z.data(), 1};
-  t.n = P;
-  wake_kernels::SegmentSet seg;
-  seg.ax = {s.ax.data(), 1}; seg.ay = {s.ay.data(), 1}; seg.az = {s.az.data(), 1};
-  seg.bx = {s.bx.data(), 1}; seg.by = {s.by.data(), 1}; seg.bz = {s.bz.data(), 1};
-  seg.gamma_a = {strength.data(), 1};
-  seg.core_radius = {s.core.data(), 1};
-  seg.n = kept;
-  wake_kernels::VelocityField out{u.data(), v.data(), w.data(), 1, P};
-  wake_kernels::NBodyOptions opt;
-  opt.core = o.core;
-  opt.threads = threads;
-  opt.precision = precision;
-  wake_kernels::induced_velocity(t, seg, out, opt);
+  f.velocity(x.data(), y.data(), z.data(), P, u.data(), v.data(), w.data(), threads, precision,
+             o.core);
 }
 
 }  // namespace rotorcraft::wake

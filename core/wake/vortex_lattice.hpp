@@ -82,8 +82,11 @@ struct LatticeOptions {
   // the blade the lifting line leaves it out).
   bool reference_bound = false;
   // Core growth (seed section 3.1): tip-vortex segments older than core_growth_age (rad) have
-  // the larger core grown_core (/ R). core_growth_age <= 0: none.
+  // the larger core grown_core (/ R). core_growth_age <= 0: none. core_growth_ages, when not
+  // empty (size J), replaces it with phi_b(psi_l) for the vortex of the blade at psi_l
+  // (growth_ages_from_intersections).
   double core_growth_age = 0.0;
+  std::vector<double> core_growth_ages;
   double grown_core = 0.0;
   int unknowns() const {
     const int M = near_edges.empty() ? 0 : static_cast<int>(near_edges.size()) - 1;
@@ -97,8 +100,32 @@ struct LatticeSegments {
   std::vector<double> ax, ay, az, bx, by, bz, core;
   std::vector<long long> index;  // unknown of each segment term
   std::vector<double> weight;    // weight of each term
-  void add(const Point3& a, const Point3& b, double rc, int j0, double w0, int j1, double w1);
+  // Where each end comes from: the index of a stored free tip-vortex node (tip_node_index), or
+  // -1 for a point that does not move with the free geometry; and the age step k of the wake
+  // element (0 for the bound vortex and the first ring; turns J for the hover cylinder).
+  std::vector<int> node_a, node_b, age;
+  std::vector<char> tip;  // 1 for the tip-vortex (far-wake) sides, the lifting-surface targets
+  void add(const Point3& a, const Point3& b, double rc, int j0, double w0, int j1, double w1,
+           int age_step = 0, int na = -1, int nb = -1, bool tip_side = false);
   std::size_t size() const { return ax.size(); }
+};
+
+// The wake as the free-wake solvers need it: the segments of build_lattice with their strengths
+// summed for given unknowns, coincident copies merged, and the tip-node references kept so that
+// the positions can follow a moving free geometry without rebuilding.
+struct LatticeField {
+  std::vector<double> ax, ay, az, bx, by, bz, core, strength;
+  std::vector<int> node_a, node_b, age;
+  std::size_t size() const { return ax.size(); }
+  // Moves the ends that reference tip nodes to nodes[index] (the LatticeOptions::tip_nodes
+  // layout).
+  void refresh(const std::vector<Point3>& nodes);
+  void refresh(const std::vector<Point3>& nodes, std::size_t segment);
+  // Velocity at the field points (overwrites u, v, w), the direct N-body kernel.
+  void velocity(const double* x, const double* y, const double* z, std::size_t n, double* u,
+                double* v, double* w, int threads = 0,
+                wake_kernels::Precision precision = wake_kernels::Precision::float64,
+                const wake_kernels::CoreParameters& core = {}) const;
 };
 
 // Inboard radii and weights of the seed's linear inboard sheet with S strips.
@@ -110,6 +137,18 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l);
 // Height above the shaft plane of the blade point at radius r when the blade is at azimuth
 // index j (any integer; wrapped), from LatticeOptions::flap.
 double blade_height(const LatticeOptions& o, int j, double r);
+
+// Core radius of the tip-vortex segment starting at age phi (rad) behind the blade at azimuth
+// index l (wrapped): grown_core past the core-growth age, else tip_core.
+double tip_core_at(const LatticeOptions& o, int l, double phi);
+
+// Index of the stored free tip-vortex node of age k behind the blade at azimuth index l
+// (l wrapped) in LatticeOptions::tip_nodes, or -1 when there is none (no free geometry, or an
+// age past the stored turns, which is extrapolated).
+int tip_node_index(const LatticeOptions& o, int l, int k);
+
+// The strengths of build_lattice(o, l) for the unknowns gamma, merged (see LatticeField).
+LatticeField lattice_field(const LatticeOptions& o, int l, const std::vector<double>& gamma);
 
 // Tip-vortex node of age k dpsi behind the blade at azimuth index l (any integers; l wrapped):
 // the free geometry when o.tip_nodes is set (extrapolated past its last age), else prescribed.

@@ -51,6 +51,8 @@ void bind_solvers(py::module_& m) {
       .def_readonly("inflow_history", &SolveInfo::inflow_history)
       .def_readonly("free_wake_iterations", &SolveInfo::free_wake_iterations)
       .def_readonly("geometry_history", &SolveInfo::geometry_history)
+      .def_readonly("free_wake_history", &SolveInfo::free_wake_history)
+      .def_readonly("free_wake_interactions", &SolveInfo::free_wake_interactions)
       .def_readonly("message", &SolveInfo::message);
   py::class_<TrimInfo>(m, "TrimInfo")
       .def_readonly("status", &TrimInfo::status)

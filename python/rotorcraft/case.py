@@ -497,15 +497,32 @@ _WAKE = Section(
         "circulation_lag": Number(doc="fraction f of the circulation step taken"),
         "max_iterations": Integer(doc="circulation iterations per solution"),
         "geometry_iterations": Integer(doc="wake geometry updates per solution"),
-        # Named by the case-format contract, not implemented: recognised with a clear message.
-        "solver": Choice(enum="FreeWakeSolver", future=("age_integration",),
-                         doc="free_wake: tip-vortex geometry solver"),
-        "free_iterations": Integer(doc="free_wake: relaxation sweeps per geometry update"),
+        "solver": Choice(enum="FreeWakeSolver", doc="free_wake: tip-vortex geometry solver"),
+        "free_iterations": Integer(doc="free_wake: relaxation sweeps or age-integration "
+                                       "iterations per geometry update"),
         "core_growth_deg": Number(nullable=True, unit="deg",
                                   doc="age after which tip-vortex segments have the grown core"),
         "grown_core_over_R": Number(doc="grown tip-vortex core radius / R"),
-        "free_relaxation": Number(doc="free_wake: relaxation factor omega"),
+        "core_growth_increment_deg": Number(
+            unit="deg", doc="free_wake: core growth starts this age after the first intersection"),
+        "core_growth_rate": Number(doc="free_wake: V_b, propagation of the core growth up the "
+                                       "vortex (age per unit time)"),
+        "free_relaxation": Number(nullable=True,
+                                  doc="free_wake: relaxation factor omega (default 0.5 for "
+                                      "relaxation, 1 for age_integration)"),
         "free_tolerance": Number(doc="free_wake: rms node change / R per sweep"),
+        "free_turns": Integer(doc="age_integration: revolutions of distorted wake (0: auto)"),
+        "near_radius_over_R": Number(doc="age_integration: near-element radius / R"),
+        "boundary_update_deg": Number(unit="deg", doc="age_integration: boundary updating "
+                                                      "interval, front and rear"),
+        "side_update_deg": Number(unit="deg", doc="age_integration: boundary updating interval "
+                                                  "on the sides"),
+        "general_update_deg": Number(unit="deg", doc="age_integration: general updating "
+                                                     "interval"),
+        "lifting_surface": Boolean(doc="lifting-surface correction of close blade-vortex "
+                                       "encounters"),
+        "lifting_surface_cutoff_chords": Number(doc="encounters within this many local chords "
+                                                    "are corrected"),
         "azimuth_step_deg": Number(
             nullable=True, unit="deg",
             doc="wake azimuth step; must equal 360 / solution.azimuth_steps (the wake uses it)",

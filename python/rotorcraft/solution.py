@@ -243,6 +243,9 @@ class SolveInfo:
     message: str
     free_wake_iterations: int = 0  # free wake: relaxation sweeps, all geometry updates
     geometry_history: np.ndarray = field(default_factory=lambda: np.zeros(0))  # rms change / R
+    # free wake: rms node change / R of every relaxation sweep or age-integration iteration
+    free_wake_history: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    free_wake_interactions: float = 0.0  # free wake: Biot-Savart segment-point evaluations
 
 
 def _jsonable(value: Any) -> Any:
@@ -526,6 +529,8 @@ class Solution:
             message=str(i.message),
             free_wake_iterations=int(getattr(i, "free_wake_iterations", 0)),
             geometry_history=_array(getattr(i, "geometry_history", [])),
+            free_wake_history=_array(getattr(i, "free_wake_history", [])),
+            free_wake_interactions=float(getattr(i, "free_wake_interactions", 0.0)),
         )
 
     # Output ----------------------------------------------------------------------------------

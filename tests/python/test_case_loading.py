@@ -399,11 +399,10 @@ def test_bad_enum_value_lists_choices(base):
 # Not yet available -----------------------------------------------------------------------------
 
 
-def test_free_wake_age_integration_is_not_available_yet(base):
-    message = error_of(base, {"inflow.model": "free_wake", "inflow.wake.solver": "age_integration"})
+def test_free_wake_solver_names_the_choices(base):
+    message = error_of(base, {"inflow.model": "free_wake", "inflow.wake.solver": "scully"})
     assert message == (
-        "inflow.wake.solver: got 'age_integration'; 'age_integration' is not available yet; "
-        "allowed now: relaxation"
+        "inflow.wake.solver: got 'scully'; expected one of: relaxation, age_integration"
     )
 
 

@@ -60,8 +60,8 @@ def test_bad_case_exits_2_naming_the_key(tmp_path, capsys):
         ("noequals", "--set: got 'noequals'; expected key.path=value"),
         ("operating.advance_ratio=fast", "operating.advance_ratio: got 'fast' (str)"),
         (
-            "inflow.wake.solver=age_integration",
-            "'age_integration' is not available yet; allowed now: relaxation",
+            "inflow.wake.solver=scully",
+            "expected one of: relaxation, age_integration",
         ),
     ],
 )

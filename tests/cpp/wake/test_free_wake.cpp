@@ -41,6 +41,7 @@ TEST(FreeWake, WithoutCirculationTheNodesConvectWithTheFreeStream) {
   const std::vector<double> gamma(o.azimuth_steps, 0.0);
   FreeWakeOptions opt;
   opt.relaxation = 1.0;
+  opt.free_turns = o.turns;  // every turn free (automatic: two in forward flight)
   const FreeWakeResult r = relax_tip_vortex(o, gamma, opt);
   ASSERT_EQ(r.status, SolverStatus::converged);
   const int J = o.azimuth_steps, K = o.turns * J;

@@ -1,0 +1,50 @@
+#pragma once
+// Pieces shared by the two free-wake solvers (free_wake.cpp, free_wake_age.cpp).
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+#include "core/wake/vortex_lattice.hpp"
+
+namespace rotorcraft::wake::detail {
+
+// Node (l, k) of the J (K + 1) tip-vortex node array (LatticeOptions::tip_nodes layout).
+inline std::size_t node_at(int J, int K, int l, int k) {
+  return static_cast<std::size_t>(((l % J) + J) % J) * (static_cast<std::size_t>(K) + 1) + k;
+}
+
+// The field the tip-vortex nodes move in: every blade's far-wake model (no near-wake unknowns;
+// the seed replaces the reference blade's near wake by its far model off the blade), with the
+// reference blade's bound vortex, since the nodes are off the blade.
+LatticeOptions node_field(const LatticeOptions& o);
+
+// Local induction (self-induced velocity of the curved filament within one segment length of
+// interior node (l, k), which the two straight segments next to it do not give): the binormal
+// velocity Gamma kappa / (4 pi) ln(l / a), kappa b from the circle through the node and its
+// neighbours, l the mean segment length, a the core (Saffman, Vortex Dynamics, section 11.2).
+// Returns 0 at the ends of the stored filament.
+Point3 local_induction(const LatticeOptions& o, const std::vector<Point3>& nodes,
+                       const std::vector<double>& gamma, int l, int k);
+
+// Descent rate of the last stored turn (the far wake's K2): node (l, K) and (l, K - J) were
+// created at the same azimuth, one revolution of age apart.
+double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes);
+
+// Adds the seconds since construction to `total` on destruction (the Biot-Savart share the
+// benchmarks print; two clock reads per kernel call).
+class KernelTimer {
+ public:
+  explicit KernelTimer(std::atomic<double>& total)
+      : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~KernelTimer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  KernelTimer(const KernelTimer&) = delete;
+  KernelTimer& operator=(const KernelTimer&) = delete;
+
+ private:
+  std::atomic<double>& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace rotorcraft::wake::detail

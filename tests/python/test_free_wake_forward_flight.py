@@ -1,0 +1,59 @@
+"""Free wake in forward flight (issue 5, must-show 1 and 2): the seed's four-bladed model rotor
+(Part II section 4, Fig. 2; example model_rotor_prescribed_wake) trimmed to C_T/sigma = 0.08 and
+beta_1c = 0 at mu = 0.05, 0.10, 0.15, 0.20 with both free-wake solvers (inflow.wake.solver:
+relaxation, age_integration; two free revolutions, the seed's choice for this rotor).
+
+Asserted:
+- every trim converges, and so does every free-wake geometry (status, convergence histories
+  recorded in SolveInfo.free_wake_history);
+- the two solvers agree within 10 % in the disk-mean induced inflow and in the lateral flapping
+  (the issue's bound; measured: within 0.5 % in inflow, 0.1-4.5 % in beta_1s);
+- the free wake's lateral flapping is more negative than with uniform inflow at every speed
+  (seed Fig. 2: uniform inflow under-predicts it).
+Measured, reported by the study script studies/free_wake_flapping.py: the comparison with the
+undistorted (rigid) wake below and above mu = 0.16.
+"""
+
+from __future__ import annotations
+
+import pytest
+import rotorcraft as rc
+
+SPEEDS = (0.05, 0.10, 0.15, 0.20)
+SOLVERS = ("relaxation", "age_integration")
+
+
+def trim(mu, **overrides):
+    case = rc.load_case(rc.examples.load("model_rotor_prescribed_wake"),
+                        overrides={"operating.advance_ratio": mu, **overrides})
+    return rc.trim(case)
+
+
+@pytest.fixture(scope="module")
+def free():
+    return {(mu, solver): trim(mu, **{"inflow.model": "free_wake", "inflow.wake.solver": solver})
+            for mu in SPEEDS for solver in SOLVERS}
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("mu", SPEEDS)
+def test_free_wake_trim_converges(free, mu, solver):
+    s = free[(mu, solver)]
+    assert s.converged, s.info.message
+    history = s.info.free_wake_history
+    assert len(history) >= 1
+    assert history[-1] < 5e-4  # inflow.wake.free_tolerance, the last geometry's last iteration
+
+
+@pytest.mark.parametrize("mu", SPEEDS)
+def test_solvers_agree_in_inflow_and_lateral_flapping(free, mu):
+    a = free[(mu, "relaxation")].summary()
+    b = free[(mu, "age_integration")].summary()
+    assert b["lambda_i"] == pytest.approx(a["lambda_i"], rel=0.10)
+    assert b["beta1s_deg"] == pytest.approx(a["beta1s_deg"], rel=0.10)
+
+
+@pytest.mark.parametrize("mu", SPEEDS)
+def test_free_wake_lateral_flapping_exceeds_uniform_inflow(free, mu):
+    uniform = trim(mu, **{"inflow.model": "uniform"}).summary()["beta1s_deg"]
+    assert free[(mu, "relaxation")].summary()["beta1s_deg"] < uniform - 0.3
