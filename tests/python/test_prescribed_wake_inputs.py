@@ -228,11 +228,11 @@ def test_uniform_inflow_keeps_any_azimuth_count(base):
     assert rc.load_case(base, {"solution.azimuth_steps": 18}).to_core().solution.azimuth_steps == 18
 
 
-def test_free_wake_age_integration_is_still_future(base):
-    message = str(error_of(base, {"inflow.model": "free_wake",
-                                  "inflow.wake.solver": "age_integration"}))
-    assert message.startswith("inflow.wake.solver: got 'age_integration'; 'age_integration' is "
-                              "not available yet")
+def test_free_wake_age_integration_is_available(base):
+    case = rc.load_case(base, {"inflow.model": "free_wake", "inflow.wake.solver": "age_integration",
+                               "inflow.wake.free_turns": 1})
+    wake = case.to_core().inflow.wake
+    assert str(wake.solver).endswith("age_integration") and wake.free_turns == 1
 
 
 # A coarse solve (needs the C++ wake output) ----------------------------------------------------
