@@ -169,6 +169,9 @@ struct Wake {
   // segments within lifting_surface_cutoff_chords local chords of a blade point have their
   // induced velocity there multiplied by L_ls / L_ll (core/wake/vortex_encounter.hpp).
   bool lifting_surface = false;
+  // free_wake: compute the free geometry once, in the first solution of the free-wake trim
+  // stage (at the prescribed-wake trim's controls), and hold it for the rest of the trim.
+  bool freeze_geometry = false;
   double lifting_surface_cutoff_chords = 3.0;
 };
 

@@ -379,7 +379,8 @@ void RotorSolver::solve_wake(const rotor::FlightCondition& f, const Monitor& mon
       return;
     }
     if (case_.inflow.model == io::InflowModel::free_wake) {
-      if (hold_wake_geometry_) {
+      // Held during the trim's Jacobian increments; frozen once computed if the case asks.
+      if (hold_wake_geometry_ || (w.freeze_geometry && wake_->options->tip_nodes)) {
         info.status = SolverStatus::converged;
         return;
       }
@@ -420,15 +421,17 @@ void RotorSolver::solve_wake(const rotor::FlightCondition& f, const Monitor& mon
         info.status = fr.status;
         info.wake_geometry_failed = true;
         const double last = fr.history.empty() ? NAN : fr.history.back();
+        const bool age = w.solver == io::FreeWakeSolver::age_integration;
         info.message = fr.status == SolverStatus::interrupted
                            ? "interrupted"
                            : fr.status == SolverStatus::diverged
                                  ? "free-wake geometry diverged"
-                                 : "free-wake relaxation did not converge in "
-                                   "inflow.wake.free_iterations = " +
+                                 : std::string(age ? "free-wake age integration"
+                                                   : "free-wake relaxation") +
+                                       " did not converge in inflow.wake.free_iterations = " +
                                        std::to_string(w.free_iterations) +
-                                       " sweeps (last rms node change " + std::to_string(last) +
-                                       " R)";
+                                       (age ? " iterations" : " sweeps") +
+                                       " (last rms node change " + std::to_string(last) + " R)";
         return;
       }
       double change2 = 0.0;

@@ -189,7 +189,7 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
     }
     si = solve_at(op, M);
   }
-  if (info.status == SolverStatus::max_iterations) {
+  if (info.status == SolverStatus::max_iterations && info.message.empty()) {
     info.message = "trim did not converge in trim.max_iterations = " +
                    std::to_string(t.max_iterations) + " iterations";
   }
@@ -221,11 +221,28 @@ RotorSolution solve_rotor(const io::Case& c, bool trim, const Monitor& monitor) 
     s1.trim.message = "uniform-inflow stage of the trim failed: " + s1.trim.message;
     return s1;
   }
-  // Stage 2: the vortex wake, from the uniform trim's controls and Jacobian.
-  const TrimStart start{first.point(), s1.trim.jacobian};
-  RotorSolution s2 = trim_rotor(solver, monitor, &start);
-  s2.trim.stages = {stage("uniform", s1.trim), stage(io::to_string(copy.inflow.model), s2.trim)};
-  return s2;
+  std::vector<std::string> stages{stage("uniform", s1.trim)};
+  TrimStart start{first.point(), s1.trim.jacobian};
+  if (copy.inflow.model == io::InflowModel::free_wake) {
+    // Stage 2 of the free wake (seed Part II section 3): the prescribed wake, from the uniform
+    // trim; the free wake then starts from its controls and Jacobian.
+    io::Case prescribed = copy;
+    prescribed.inflow.model = io::InflowModel::prescribed_wake;
+    RotorSolver second(prescribed);
+    RotorSolution s2 = trim_rotor(second, monitor, &start);
+    stages.push_back(stage("prescribed_wake", s2.trim));
+    if (s2.trim.status != SolverStatus::converged) {
+      s2.trim.stages = stages;
+      s2.trim.message = "prescribed-wake stage of the trim failed: " + s2.trim.message;
+      return s2;
+    }
+    start = {second.point(), s2.trim.jacobian};
+  }
+  // Last stage: the vortex wake of the case, from the previous stage's controls and Jacobian.
+  RotorSolution s = trim_rotor(solver, monitor, &start);
+  stages.push_back(stage(io::to_string(copy.inflow.model), s.trim));
+  s.trim.stages = stages;
+  return s;
 }
 
 }  // namespace rotorcraft::solvers

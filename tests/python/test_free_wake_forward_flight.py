@@ -4,8 +4,10 @@ beta_1c = 0 at mu = 0.05, 0.10, 0.15, 0.20 with both free-wake solvers (inflow.w
 relaxation, age_integration; two free revolutions, the seed's choice for this rotor).
 
 Asserted:
-- every trim converges, and so does every free-wake geometry (status, convergence histories
-  recorded in SolveInfo.free_wake_history);
+- every trim converges (stages uniform, prescribed wake, free wake), and so does every free-wake
+  geometry (status, convergence histories
+  recorded in SolveInfo.free_wake_history); with inflow.wake.freeze_geometry the free geometry is
+  computed once and held;
 - the two solvers agree within 10 % in the disk-mean induced inflow and in the lateral flapping
   (the issue's bound; measured: within 0.5 % in inflow, 0.1-4.5 % in beta_1s);
 - the free wake's lateral flapping is more negative than with uniform inflow at every speed
@@ -57,3 +59,21 @@ def test_solvers_agree_in_inflow_and_lateral_flapping(free, mu):
 def test_free_wake_lateral_flapping_exceeds_uniform_inflow(free, mu):
     uniform = trim(mu, **{"inflow.model": "uniform"}).summary()["beta1s_deg"]
     assert free[(mu, "relaxation")].summary()["beta1s_deg"] < uniform - 0.3
+
+
+def test_free_wake_trim_runs_uniform_then_prescribed_then_free(free):
+    stages = free[(0.15, "relaxation")].trim_info.stages
+    assert [s.split(":")[0] for s in stages] == ["uniform", "prescribed_wake", "free_wake"]
+    assert all("converged" in s for s in stages)
+
+
+def test_frozen_geometry_is_computed_once_and_held(free):
+    # inflow.wake.freeze_geometry: the free geometry of the first free-wake solution (at the
+    # prescribed-wake trim's controls) is held for the rest of the trim, so the last solution
+    # runs no free-wake iterations. The trim moves little after the prescribed stage, so the
+    # flapping is within 0.05 deg of the fully coupled trim (measured 0.002 deg).
+    frozen = trim(0.15, **{"inflow.model": "free_wake", "inflow.wake.freeze_geometry": True})
+    assert frozen.converged, frozen.info.message
+    assert frozen.info.free_wake_iterations == 0
+    coupled = free[(0.15, "relaxation")].summary()["beta1s_deg"]
+    assert frozen.summary()["beta1s_deg"] == pytest.approx(coupled, abs=0.05)
