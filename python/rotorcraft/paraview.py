@@ -6,6 +6,11 @@ Each file holds the tip vortex of every blade at one time, with the reference bl
 that azimuth. Coordinates are in R, in the hub frame of ``Solution.wake`` (x aft, y toward
 psi = 90 deg, z up); point data ``age_deg``, cell data ``blade``. Written as ASCII, readable by
 ParaView 5 and by any XML reader; no VTK installation needed.
+
+``write_passages_vtp`` writes the blade-vortex passages (``Wake.passages``) as points where the
+vortex crosses the blade, with point data ``psi_deg`` (the reference blade's azimuth, for a
+Threshold filter), ``blade``, ``age_deg``, ``miss`` (/ R, vortex above the blade > 0) and
+``angle_deg``.
 """
 
 from __future__ import annotations
@@ -19,7 +24,7 @@ import numpy as np
 if TYPE_CHECKING:  # pragma: no cover
     from .solution import Wake
 
-__all__ = ["write_wake_vtp", "write_wake_pvd"]
+__all__ = ["write_wake_vtp", "write_wake_pvd", "write_passages_vtp"]
 
 
 def _numbers(values: np.ndarray) -> str:
@@ -87,3 +92,44 @@ def write_wake_pvd(wake: Wake, folder: str | os.PathLike[str], name: str = "wake
 </VTKFile>
 """, encoding="utf-8")
     return pvd
+
+
+def write_passages_vtp(wake: Wake, path: str | os.PathLike[str]) -> Path:
+    """Writes every close blade-vortex passage as a vertex at the crossing: on blade m at
+    radius r and azimuth psi + m 360 / N, at the vortex height (the flapped blade plus the miss
+    distance), in the frame of ``write_wake_vtp``."""
+    p = wake.passages
+    n = len(p)
+    J = len(wake.psi_deg)
+    azimuth = np.radians(p["psi_deg"] + p["blade"] * 360.0 / wake.blades)
+    index = np.floor(np.degrees(azimuth) / (360.0 / J) + 0.5).astype(int) % J
+    blade_z = (p["r"] - wake.flap_hinge) * np.sin(np.radians(wake.flap_deg[index]))
+    points = np.column_stack([p["r"] * np.cos(azimuth), p["r"] * np.sin(azimuth),
+                              blade_z + p["miss"]])
+    arrays = "\n".join(
+        f'        <DataArray type="{kind}" Name="{name}" format="ascii">{_numbers(p[name])}'
+        "</DataArray>"
+        for name, kind in (("psi_deg", "Float64"), ("blade", "Float64"), ("age_deg", "Float64"),
+                           ("miss", "Float64"), ("angle_deg", "Float64")))
+    text = f"""<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">
+  <PolyData>
+    <Piece NumberOfPoints="{n}" NumberOfVerts="{n}" NumberOfLines="0" NumberOfStrips="0" NumberOfPolys="0">
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">{_numbers(points)}</DataArray>
+      </Points>
+      <PointData Scalars="miss">
+{arrays}
+      </PointData>
+      <Verts>
+        <DataArray type="Int64" Name="connectivity" format="ascii">{" ".join(map(str, range(n)))}</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">{" ".join(str(i + 1) for i in range(n))}</DataArray>
+      </Verts>
+    </Piece>
+  </PolyData>
+</VTKFile>
+"""
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text, encoding="utf-8")
+    return out

@@ -173,6 +173,13 @@ class Wake:
 
         return write_wake_vtp(self, path, psi_deg)
 
+    def passages_to_vtp(self, path: Any) -> Any:
+        """ParaView points of every close blade-vortex passage, with miss distance, crossing
+        angle and age (rotorcraft.paraview.write_passages_vtp)."""
+        from .paraview import write_passages_vtp
+
+        return write_passages_vtp(self, path)
+
     def to_pvd(self, folder: Any, name: str = "wake") -> Any:
         """ParaView time series over the stored azimuths (rotorcraft.paraview)."""
         from .paraview import write_wake_pvd

@@ -435,3 +435,20 @@ def test_paraview_export_of_the_tip_vortices(solved, tmp_path):
     entries = ET.parse(pvd).getroot().findall("Collection/DataSet")
     assert len(entries) == J
     assert all((tmp_path / "series" / e.get("file")).stat().st_size > 1000 for e in entries)
+
+
+def test_paraview_export_of_the_passages(solved, tmp_path):
+    import xml.etree.ElementTree as ET
+
+    w = solved.wake
+    p = w.passages
+    assert len(p) > 0
+    piece = ET.parse(w.passages_to_vtp(tmp_path / "passages.vtp")).getroot().find("PolyData/Piece")
+    assert int(piece.get("NumberOfVerts")) == len(p)
+    points = np.array(piece.find("Points/DataArray").text.split(), float).reshape(-1, 3)
+    # Each point is on its blade's line at the crossing radius, in the disk-plane projection.
+    azimuth = np.radians(p["psi_deg"] + p["blade"] * 360.0 / w.blades)
+    np.testing.assert_allclose(points[:, 0], p["r"] * np.cos(azimuth), atol=1e-12)
+    np.testing.assert_allclose(points[:, 1], p["r"] * np.sin(azimuth), atol=1e-12)
+    miss = np.array(piece.find("PointData/DataArray[@Name='miss']").text.split(), float)
+    np.testing.assert_array_equal(miss, p["miss"])
