@@ -1,13 +1,14 @@
-"""Free-wake groundwork (issue 5): the Caradonna & Tung (1981) hover rotor with the free tip
+"""Free wake (issue 5, must-show 3): the Caradonna & Tung (1981) hover rotor with the free tip
 vortex (inflow.model: free_wake, relaxation solver), against the measured C_T and tip-vortex
 position at 180 deg of age (NASA TM-81232; copy with provenance in tests/data/validation).
 
 Asserted: every solution converges (relaxation sweeps and geometry updates); the thrust is
-within 5 % of the measurement at 5, 8 and 12 deg (measured here: +1.4, +1.3, +4.3 %; the
+within 5 % of the measurement at 5, 8 and 12 deg (measured here: +1.2, +1.4, +4.8 %; the
 prescribed Kocurek-Tangler wake is +36, +28, +25 %, test_validation_caradonna_tung_wake.py), so
 the free geometry supplies the induced power the prescribed formulas lack; and the vortex depth
-at 180 deg within the issue's 0.015 R (+0.004, -0.005, +0.013 R). Not yet met, recorded as a
-strict expected failure: the radius within 0.015 R (computed 0.020-0.027 R inboard).
+at 180 deg within the issue's 0.015 R (+0.003, -0.006, +0.013 R). Not met, recorded as a strict
+expected failure: the radius within 0.015 R (computed 0.023-0.030 R inboard; what was tried:
+docs/theory/free-wake.md, Status).
 """
 
 from __future__ import annotations
@@ -60,7 +61,7 @@ def test_free_wake_thrust_against_measurement(free, caradonna_tung_measured):
     print("\n" + "\n".join(lines))
 
 
-@pytest.mark.xfail(strict=True, reason="free tip vortex at 180 deg 0.020-0.027 R inboard of the "
+@pytest.mark.xfail(strict=True, reason="free tip vortex at 180 deg 0.023-0.030 R inboard of the "
                    "measurement (issue 5 target 0.015 R)")
 def test_free_wake_vortex_radius_within_issue_tolerance(free, caradonna_tung_measured):
     ct = caradonna_tung_measured
