@@ -49,6 +49,21 @@ Point3 local_induction(const LatticeOptions& o, const std::vector<Point3>& nodes
   return {f * c[0], f * c[1], f * c[2]};
 }
 
+int checked_free_turns(const LatticeOptions& o, const std::vector<double>& gamma,
+                       int max_iterations, double relaxation, int free_turns) {
+  const int J = o.azimuth_steps;
+  require(static_cast<int>(gamma.size()) == J, "gamma", gamma.size(),
+          "the J = " + std::to_string(J) + " far-wake strengths");
+  require(max_iterations >= 1, "inflow.wake.free_iterations", max_iterations, "must be >= 1");
+  require(relaxation > 0 && relaxation <= 1, "inflow.wake.free_relaxation", relaxation,
+          "0 < omega <= 1");
+  require(free_turns >= 0, "inflow.wake.free_turns", free_turns,
+          "0 (automatic) or the revolutions of distorted wake");
+  return free_turns > 0 ? std::min(free_turns, o.turns)
+                        : automatic_free_turns(std::hypot(o.convection.mu_x, o.convection.mu_y),
+                                               o.turns);
+}
+
 double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes) {
   const int J = o.azimuth_steps, K = o.turns * J;
   double descent = 0.0;
@@ -65,12 +80,8 @@ double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes) {
 FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<double>& gamma,
                                 const FreeWakeOptions& options, const Monitor& monitor) {
   const int J = o.azimuth_steps, K = o.turns * J;
-  require(static_cast<int>(gamma.size()) == J, "gamma", gamma.size(),
-          "the J = " + std::to_string(J) + " far-wake strengths");
-  require(options.max_iterations >= 1, "inflow.wake.free_iterations", options.max_iterations,
-          "must be >= 1");
-  require(options.relaxation > 0 && options.relaxation <= 1, "inflow.wake.free_relaxation",
-          options.relaxation, "0 < omega <= 1");
+  const int m = detail::checked_free_turns(o, gamma, options.max_iterations, options.relaxation,
+                                           options.free_turns);
   const double dpsi = 2.0 * std::numbers::pi / J;
   const std::size_t stride = static_cast<std::size_t>(K) + 1;
   auto at = [stride](int l, int k) { return static_cast<std::size_t>(l) * stride + k; };
@@ -81,12 +92,6 @@ FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<doubl
     for (int k = 0; k <= K; ++k) (*nodes)[at(l, k)] = tip_node(o, l, k);
   const std::vector<Point3> start = *nodes;
   const Point3 mu{o.convection.mu_x, -o.convection.mu_y, -o.convection.mu_z};
-  require(options.free_turns >= 0, "inflow.wake.free_turns", options.free_turns,
-          "0 (automatic) or the revolutions of distorted wake");
-  const int m = options.free_turns > 0
-                    ? std::min(options.free_turns, o.turns)
-                    : automatic_free_turns(std::hypot(o.convection.mu_x, o.convection.mu_y),
-                                           o.turns);
   const int Km = m * J;
 
   FreeWakeResult result;

@@ -62,14 +62,8 @@ FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vect
                                         const AgeIntegrationOptions& options,
                                         const Monitor& monitor) {
   const int J = o.azimuth_steps, K = o.turns * J;
-  require(static_cast<int>(gamma.size()) == J, "gamma", gamma.size(),
-          "the J = " + std::to_string(J) + " far-wake strengths");
-  require(options.max_iterations >= 1, "inflow.wake.free_iterations", options.max_iterations,
-          "must be >= 1");
-  require(options.relaxation > 0 && options.relaxation <= 1, "inflow.wake.free_relaxation",
-          options.relaxation, "0 < omega <= 1");
-  require(options.free_turns >= 0, "inflow.wake.free_turns", options.free_turns,
-          "0 (automatic) or the revolutions of distorted wake");
+  const int m = detail::checked_free_turns(o, gamma, options.max_iterations, options.relaxation,
+                                           options.free_turns);
   require(options.near_radius >= 0, "inflow.wake.near_radius_over_R", options.near_radius,
           "must be >= 0");
   for (const auto& [v, key] : {std::pair{options.boundary_update_deg, "boundary_update_deg"},
@@ -84,10 +78,6 @@ FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vect
   const int front_steps = steps_of(options.boundary_update_deg);
   const int side_steps = steps_of(options.side_update_deg);
   const int general_steps = steps_of(options.general_update_deg);
-  const int m = options.free_turns > 0
-                    ? std::min(options.free_turns, o.turns)
-                    : automatic_free_turns(std::hypot(o.convection.mu_x, o.convection.mu_y),
-                                           o.turns);
   const int Km = m * J;
   auto at = [J, K](int l, int k) { return detail::node_at(J, K, l, k); };
   auto wrap = [J](int j) { return ((j % J) + J) % J; };

@@ -26,6 +26,11 @@ LatticeOptions node_field(const LatticeOptions& o);
 Point3 local_induction(const LatticeOptions& o, const std::vector<Point3>& nodes,
                        const std::vector<double>& gamma, int l, int k);
 
+// Checks the options both solvers share (naming the case keys) and returns m, the free
+// revolutions (free_turns, or automatic_free_turns when 0).
+int checked_free_turns(const LatticeOptions& o, const std::vector<double>& gamma,
+                       int max_iterations, double relaxation, int free_turns);
+
 // Descent rate of the last stored turn (the far wake's K2): node (l, K) and (l, K - J) were
 // created at the same azimuth, one revolution of age apart.
 double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes);

@@ -31,6 +31,13 @@ def _numbers(values: np.ndarray) -> str:
     return " ".join(repr(float(v)) for v in np.ravel(values))
 
 
+def _write(path: str | os.PathLike[str], text: str) -> Path:
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text, encoding="utf-8")
+    return out
+
+
 def _azimuth_index(wake: Wake, psi_deg: float) -> int:
     J = len(wake.psi_deg)
     return int(np.floor(float(psi_deg) / (360.0 / J) + 0.5)) % J
@@ -67,10 +74,7 @@ def write_wake_vtp(wake: Wake, path: str | os.PathLike[str], psi_deg: float = 0.
   </PolyData>
 </VTKFile>
 """
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text, encoding="utf-8")
-    return out
+    return _write(path, text)
 
 
 def write_wake_pvd(wake: Wake, folder: str | os.PathLike[str], name: str = "wake") -> Path:
@@ -129,7 +133,4 @@ def write_passages_vtp(wake: Wake, path: str | os.PathLike[str]) -> Path:
   </PolyData>
 </VTKFile>
 """
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text, encoding="utf-8")
-    return out
+    return _write(path, text)
