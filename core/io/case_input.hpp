@@ -172,6 +172,9 @@ struct Wake {
   // free_wake: compute the free geometry once, in the first solution of the free-wake trim
   // stage (at the prescribed-wake trim's controls), and hold it for the rest of the trim.
   bool freeze_geometry = false;
+  // Release radius / R of the rolled-up tip vortex (e.g. measured at the trailing edge); not
+  // given: the tip-loss factor B.
+  double tip_vortex_radius = unset;
   double lifting_surface_cutoff_chords = 3.0;
 };
 

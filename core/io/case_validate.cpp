@@ -498,6 +498,9 @@ void validate_inflow(const Inflow& f) {
     in_range(w.core_growth_deg, 0.0, 36000.0, kw + "core_growth_deg",
              "age of the core growth in degrees (0: none)", false, true);
   positive(w.grown_core_over_R, kw + "grown_core_over_R", "grown tip-vortex core / R");
+  if (is_set(w.tip_vortex_radius))
+    in_range(w.tip_vortex_radius, 0.0, 1.2, kw + "tip_vortex_radius",
+             "release radius / R of the tip vortex", true, true);
   in_range(w.lifting_surface_cutoff_chords, 0.0, 100.0, kw + "lifting_surface_cutoff_chords",
            "distance of the corrected encounters in local chords", true, true);
   in_range(w.f_nw, 0.0, 1.0, kw + "f_nw", "near-wake tip line fraction", false, true);

@@ -105,7 +105,10 @@ std::shared_ptr<const RotorSolver::WakeInfluence> RotorSolver::build_wake(
   o.azimuth_steps = hb_->azimuth_steps();
   o.turns = w.turns;
   o.far_turns = w.far_turns;
-  o.tip_radius = m.tip_loss;  // the rolled-up tip vortex leaves at B R (seed section 4)
+  // The rolled-up tip vortex leaves at B R (seed Part II section 4: "a tip loss factor of
+  // B = 0.985 was used, based on the measured position of the rolled up tip vortex at the
+  // blade trailing edge"), or where inflow.wake.tip_vortex_radius puts it.
+  o.tip_radius = io::is_set(w.tip_vortex_radius) ? w.tip_vortex_radius : m.tip_loss;
   wake::inboard_sheet(o, m.root_cutout, w.inboard_strips);
   // Near wake: strips between the circulation points (the lifting Gauss points), trailed lines
   // midway between them, from the root cut-out to B (seed section 4).

@@ -183,6 +183,7 @@ void bind_io(py::module_& m) {
       .def_readwrite("general_update_deg", &Wake::general_update_deg)
       .def_readwrite("lifting_surface", &Wake::lifting_surface)
       .def_readwrite("freeze_geometry", &Wake::freeze_geometry)
+      .def_readwrite("tip_vortex_radius", &Wake::tip_vortex_radius)
       .def_readwrite("lifting_surface_cutoff_chords", &Wake::lifting_surface_cutoff_chords)
       .def_readwrite("sheet_K1", &Wake::sheet_K1)
       .def_readwrite("sheet_K2", &Wake::sheet_K2)

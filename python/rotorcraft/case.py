@@ -519,6 +519,8 @@ _WAKE = Section(
                                                   "on the sides"),
         "general_update_deg": Number(unit="deg", doc="age_integration: general updating "
                                                      "interval"),
+        "tip_vortex_radius": Number(nullable=True,
+                                    doc="release radius / R of the tip vortex (default: B)"),
         "freeze_geometry": Boolean(doc="free_wake: compute the free geometry once, at the "
                                        "prescribed-wake trim, and hold it"),
         "lifting_surface": Boolean(doc="lifting-surface correction of close blade-vortex "

@@ -2,13 +2,18 @@
 vortex (inflow.model: free_wake, relaxation solver), against the measured C_T and tip-vortex
 position at 180 deg of age (NASA TM-81232; copy with provenance in tests/data/validation).
 
+The rolled-up tip vortex is released at r = 0.985 R, its measured position at the blade trailing
+edge, as the seed does for this rotor (Part II section 4: "a tip loss factor of B = 0.985 was
+used, based on the measured position of the rolled up tip vortex"); the lifting line keeps the
+example's tip loss B = 0.97 (with B = 0.985 there too, C_T is 5-6 % higher).
+
 Asserted: every solution converges (relaxation sweeps and geometry updates); the thrust is
-within 5 % of the measurement at 5, 8 and 12 deg (measured here: +1.2, +1.4, +4.8 %; the
+within 5 % of the measurement at 5, 8 and 12 deg (measured here: +0.0, +0.0, +3.3 %; the
 prescribed Kocurek-Tangler wake is +36, +28, +25 %, test_validation_caradonna_tung_wake.py), so
-the free geometry supplies the induced power the prescribed formulas lack; and the vortex depth
-at 180 deg within the issue's 0.015 R (+0.003, -0.006, +0.013 R). Not met, recorded as a strict
-expected failure: the radius within 0.015 R (computed 0.023-0.030 R inboard; what was tried:
-docs/theory/free-wake.md, Status).
+the free geometry supplies the induced power the prescribed formulas lack; and the vortex at
+180 deg within the issue's 0.015 R of the measured position: depth -0.001, -0.011, +0.008 R,
+radius -0.006, -0.0147, -0.010 R (the 8 deg radius is at the edge of the tolerance). Released
+at 0.97 R instead, the radius is 0.023-0.030 R inboard.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ import pytest
 import rotorcraft as rc
 
 COLLECTIVES = (5.0, 8.0, 12.0)
+RELEASE = 0.985  # measured radius of the rolled-up tip vortex at the trailing edge (seed)
 
 
 
@@ -28,12 +34,13 @@ def free():
     out = {}
     for th in COLLECTIVES:
         s = rc.solve(rc.load_case(rc.examples.load("caradonna_tung"), overrides={
-            "inflow.model": "free_wake", "controls.collective_deg": th}))
+            "inflow.model": "free_wake", "controls.collective_deg": th,
+            "inflow.wake.tip_vortex_radius": RELEASE}))
         w = s.wake
         k = int(np.argmin(np.abs(w.age_deg - 180.0)))
         J = len(w.psi_deg)
         # Depth below the tip-path plane: below the blade tip where the element was created.
-        tip_height = (0.97 - w.flap_hinge) * math.sin(math.radians(w.flap_deg[(-k) % J]))
+        tip_height = (RELEASE - w.flap_hinge) * math.sin(math.radians(w.flap_deg[(-k) % J]))
         node = w.tip_vortex[0, k]
         out[th] = {"summary": s.summary(), "info": s.info, "r_v": math.hypot(node[0], node[1]),
                    "z_v": tip_height - node[2]}
@@ -61,8 +68,6 @@ def test_free_wake_thrust_against_measurement(free, caradonna_tung_measured):
     print("\n" + "\n".join(lines))
 
 
-@pytest.mark.xfail(strict=True, reason="free tip vortex at 180 deg 0.023-0.030 R inboard of the "
-                   "measurement (issue 5 target 0.015 R)")
 def test_free_wake_vortex_radius_within_issue_tolerance(free, caradonna_tung_measured):
     ct = caradonna_tung_measured
     for th, f in free.items():

@@ -182,6 +182,8 @@ def test_docs_state_the_cpp_defaults():
         ({"inflow.wake.tunrs": 4}, "inflow.wake.tunrs: got 4; unknown key path", "turns"),
         ({"inflow.wake.solver": "scully"}, "inflow.wake.solver: got 'scully'; ",
          "relaxation, age_integration"),
+        ({"inflow.wake.tip_vortex_radius": 0}, "inflow.wake.tip_vortex_radius: got 0; ",
+         "0 < value <= 1.2"),
         ({"inflow.model": "free_wake", "inflow.wake.free_turns": 9},
          "inflow.wake.free_turns: got 9; ", "at most inflow.wake.turns"),
         ({"inflow.model": "free_wake", "inflow.wake.side_update_deg": 0},
