@@ -47,6 +47,10 @@ struct Hub {
   // frequency (per rev) at the nominal rotor speed; exactly one of spring or frequency.
   double flap_frequency_per_rev = unset;
   double lag_frequency_per_rev = unset;
+  // Pitch bearing (the root of the torsion modes) and the control-system stiffness (N m/rad;
+  // not given: rigid control system).
+  double pitch_bearing_over_R = unset;  // not given: the flap hinge offset
+  double control_stiffness = unset;
 };
 
 struct AirfoilStation {
@@ -59,6 +63,25 @@ struct AirfoilStation {
 // (L = 1/2 a c (u_T^2 theta - u_P u_T), D = 1/2 c c_d0 u_T^2, no stall, compressibility or
 // reverse-flow treatment) used for closed-form checks and teaching.
 enum class SectionModel { table, linear };
+
+// Structural section table of an elastic blade (rotor.blade.structure; seed Part I section 2.1):
+// columns at the stations r_over_R (a repeated station is a step change). Empty r_over_R: not
+// given (rigid blade). SI units: kg/m, N m^2, kg m (polar mass inertia per length), m (offsets
+// aft of the elastic axis).
+struct BladeStructureInput {
+  std::vector<double> r_over_R, mass_per_length, EI_flap, EI_lag, GJ;
+  std::vector<double> polar_inertia, cg_offset, tension_offset;  // optional columns
+  double structural_damping = 0.0;  // loss factor g
+  bool given() const { return !r_over_R.empty(); }
+};
+
+// Modes of the elastic blade (rotor.blade.modes): how many bending and torsion modes the
+// analysis keeps, and the modified-Galerkin basis size per direction.
+struct ModesInput {
+  int bending = 3;
+  int torsion = 1;
+  int basis_functions = 16;
+};
 
 struct Blade {
   double root_cutout_over_R = 0.2;
@@ -78,6 +101,8 @@ struct Blade {
   RadialTable tip_relief = RadialTable::constant(1.0);          // f_M = M_eff / M
   bool yawed_flow = true;           // swept-wing equivalence correction (section 2.4)
   bool radial_drag = true;          // F_r = (u_R / U) D
+  BladeStructureInput structure;
+  ModesInput modes;
 };
 
 struct Rotor {

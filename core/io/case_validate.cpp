@@ -334,6 +334,53 @@ void validate_hub(const Hub& h, int blades) {
          "periodic solution is not unique); give a lag hinge offset, a lag spring or "
          "lag_frequency_per_rev, or set lag: false");
   }
+  if (is_set(h.pitch_bearing_over_R))
+    in_range(h.pitch_bearing_over_R, 0.0, 1.0, "rotor.hub.pitch_bearing_over_R",
+             "pitch bearing offset / R");
+  if (is_set(h.control_stiffness))
+    non_negative(h.control_stiffness, "rotor.hub.control_stiffness",
+                 "control-system torsional stiffness in N m/rad");
+}
+
+void validate_structure(const BladeStructureInput& s, const std::string& k) {
+  if (!s.given()) {
+    if (!s.mass_per_length.empty() || !s.EI_flap.empty() || !s.EI_lag.empty() || !s.GJ.empty())
+      fail(k + ".r_over_R", "(not given)", "required with the other structure columns");
+    return;
+  }
+  const std::size_t n = s.r_over_R.size();
+  const std::pair<const std::vector<double>*, const char*> columns[] = {
+      {&s.mass_per_length, "mass_per_length"}, {&s.EI_flap, "EI_flap"}, {&s.EI_lag, "EI_lag"},
+      {&s.GJ, "GJ"}, {&s.polar_inertia, "polar_inertia"}, {&s.cg_offset, "cg_offset"},
+      {&s.tension_offset, "tension_offset"}};
+  for (const auto& [col, name] : columns) {
+    const bool optional = std::string(name) == "polar_inertia" ||
+                          std::string(name) == "cg_offset" || std::string(name) == "tension_offset";
+    if (optional && col->empty()) continue;
+    if (col->size() != n)
+      fail(k + "." + name, std::to_string(col->size()) + " values",
+           "one value per station of " + k + ".r_over_R (" + std::to_string(n) + ")");
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string key = index_key(k + "." + name, i);
+      finite((*col)[i], key, name);
+      const bool signed_column = std::string(name) == "cg_offset" ||
+                                 std::string(name) == "tension_offset";
+      if (!signed_column && !((*col)[i] > 0)) fail(key, text((*col)[i]), "expected a value > 0");
+    }
+  }
+  if (n < 2) fail(k + ".r_over_R", std::to_string(n) + " station", "at least two stations");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string key = index_key(k + ".r_over_R", i);
+    in_range(s.r_over_R[i], 0.0, 1.0, key, "station r/R", false, true);
+    if (i > 0 && s.r_over_R[i] < s.r_over_R[i - 1])
+      fail(key, text(s.r_over_R[i]), "expected non-decreasing stations (a repeat is a step)");
+    if (i > 1 && s.r_over_R[i] == s.r_over_R[i - 1] && s.r_over_R[i] == s.r_over_R[i - 2])
+      fail(key, text(s.r_over_R[i]), "expected a station at most twice (a step change)");
+  }
+  if (s.r_over_R.back() != 1.0)
+    fail(index_key(k + ".r_over_R", n - 1), text(s.r_over_R.back()),
+         "expected the table to reach the tip, r/R = 1");
+  non_negative(s.structural_damping, k + ".structural_damping", "structural loss factor g");
 }
 
 void validate_blade(const Blade& b) {
@@ -403,6 +450,15 @@ void validate_blade(const Blade& b) {
                "aerodynamic centre aft of the elastic axis, as a fraction of the chord");
   radial_table(b.tip_relief, k + "tip_relief", "tip-relief factor f_M = M_eff / M, 0 < f_M <= 1",
                Sign::positive, 1.0);
+  validate_structure(b.structure, k + "structure");
+  if (b.structure.given() && b.modes.torsion > 0 && b.structure.polar_inertia.empty())
+    fail(k + "structure.polar_inertia", "(not given)",
+         "required for rotor.blade.modes.torsion = " + std::to_string(b.modes.torsion) +
+             " torsion modes: give it (kg m), or set rotor.blade.modes.torsion: 0");
+  int_range(b.modes.bending, 1, 30, k + "modes.bending", "coupled flap-lag bending modes");
+  int_range(b.modes.torsion, 0, 20, k + "modes.torsion", "torsion modes");
+  int_range(b.modes.basis_functions, 1, 30, k + "modes.basis_functions",
+            "modified-Galerkin functions per direction");
 }
 
 void validate_rotor(const Rotor& r) {

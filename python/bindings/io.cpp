@@ -66,7 +66,27 @@ void bind_io(py::module_& m) {
       .def_readwrite("delta3_deg", &Hub::delta3_deg)
       .def_readwrite("lag", &Hub::lag)
       .def_readwrite("flap_frequency_per_rev", &Hub::flap_frequency_per_rev)
-      .def_readwrite("lag_frequency_per_rev", &Hub::lag_frequency_per_rev);
+      .def_readwrite("lag_frequency_per_rev", &Hub::lag_frequency_per_rev)
+      .def_readwrite("pitch_bearing_over_R", &Hub::pitch_bearing_over_R)
+      .def_readwrite("control_stiffness", &Hub::control_stiffness);
+
+  py::class_<BladeStructureInput>(m, "BladeStructureInput")
+      .def(py::init<>())
+      .def_readwrite("r_over_R", &BladeStructureInput::r_over_R)
+      .def_readwrite("mass_per_length", &BladeStructureInput::mass_per_length)
+      .def_readwrite("EI_flap", &BladeStructureInput::EI_flap)
+      .def_readwrite("EI_lag", &BladeStructureInput::EI_lag)
+      .def_readwrite("GJ", &BladeStructureInput::GJ)
+      .def_readwrite("polar_inertia", &BladeStructureInput::polar_inertia)
+      .def_readwrite("cg_offset", &BladeStructureInput::cg_offset)
+      .def_readwrite("tension_offset", &BladeStructureInput::tension_offset)
+      .def_readwrite("structural_damping", &BladeStructureInput::structural_damping);
+
+  py::class_<ModesInput>(m, "ModesInput")
+      .def(py::init<>())
+      .def_readwrite("bending", &ModesInput::bending)
+      .def_readwrite("torsion", &ModesInput::torsion)
+      .def_readwrite("basis_functions", &ModesInput::basis_functions);
 
   py::class_<AirfoilStation>(m, "AirfoilStation")
       .def(py::init<>())
@@ -96,7 +116,9 @@ void bind_io(py::module_& m) {
       .def_readwrite("x_A_over_chord", &Blade::x_A_over_chord)
       .def_readwrite("tip_relief", &Blade::tip_relief)
       .def_readwrite("yawed_flow", &Blade::yawed_flow)
-      .def_readwrite("radial_drag", &Blade::radial_drag);
+      .def_readwrite("radial_drag", &Blade::radial_drag)
+      .def_readwrite("structure", &Blade::structure)
+      .def_readwrite("modes", &Blade::modes);
 
   py::class_<Rotor>(m, "Rotor")
       .def(py::init<>())

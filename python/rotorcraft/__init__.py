@@ -18,6 +18,7 @@ from . import _core as _core
 from . import examples, wake
 from .analysis import solve, trim
 from .case import Case, CaseError, load_case
+from .modes import BladeModes, fan_plot, modes
 from .solution import Solution
 
 try:
@@ -26,5 +27,6 @@ except _metadata.PackageNotFoundError:  # running from a source tree
     __version__ = "0+unknown"
 
 __all__ = [
-    "Case", "CaseError", "Solution", "__version__", "examples", "load_case", "solve", "trim", "wake",
+    "BladeModes", "Case", "CaseError", "Solution", "__version__", "examples", "fan_plot",
+    "load_case", "modes", "solve", "trim", "wake",
 ]

@@ -336,6 +336,19 @@ class Section(Node):
 
 
 @dataclass(frozen=True)
+class NumberList(Node):
+    """A list of finite numbers (a column of a section table)."""
+
+    def expected(self) -> str:
+        return "a list of numbers"
+
+    def convert(self, value: Any, path: str, ctx: _Context) -> list[float]:
+        if not isinstance(value, list):
+            raise self._type_error(value, path)
+        return [_number(x, _join(path, i), self) for i, x in enumerate(value)]
+
+
+@dataclass(frozen=True)
 class Airfoils(Node):
     """[{r_over_R: number, table: built-in name or C81 path}, ...] -> AirfoilStation list."""
 
@@ -579,6 +592,11 @@ SCHEMA = Section(
                             nullable=True,
                             doc="rotating lag frequency (instead of a spring)",
                         ),
+                        "pitch_bearing_over_R": Number(
+                            nullable=True, doc="pitch bearing offset / R (default: flap hinge)"),
+                        "control_stiffness": Number(
+                            unit="N m/rad", nullable=True,
+                            doc="control-system torsional stiffness (default: rigid)"),
                     },
                 ),
                 "blade": Section(
@@ -629,14 +647,40 @@ SCHEMA = Section(
                         "tip_relief": Table(doc="tip-relief factor f_M"),
                         "yawed_flow": Boolean(doc="swept-wing (yawed flow) correction"),
                         "radial_drag": Boolean(doc="radial drag force F_r = (u_R / U) D"),
-                        "structure": Unavailable(
-                            message="elastic blade structure is not available yet; "
-                            "the blade is rigid: give rotor.blade.lock_number or "
-                            "rotor.blade.mass_per_length"
+                        "structure": Section(
+                            attr="structure",
+                            doc="structural section table of the elastic blade (rc.modes)",
+                            fields={
+                                "r_over_R": NumberList(required=True,
+                                                       doc="stations r/R (repeat one for a step)"),
+                                "mass_per_length": NumberList(required=True, unit="kg/m",
+                                                              doc="mass per length"),
+                                "EI_flap": NumberList(required=True, unit="N m^2",
+                                                      doc="flapwise bending stiffness"),
+                                "EI_lag": NumberList(required=True, unit="N m^2",
+                                                     doc="chordwise bending stiffness"),
+                                "GJ": NumberList(required=True, unit="N m^2",
+                                                 doc="torsion stiffness"),
+                                "polar_inertia": NumberList(
+                                    unit="kg m", doc="polar mass moment of inertia per length"),
+                                "cg_offset": NumberList(unit="m",
+                                                        doc="centre of gravity aft of the "
+                                                            "elastic axis"),
+                                "tension_offset": NumberList(unit="m",
+                                                             doc="tension centre aft of the "
+                                                                 "elastic axis"),
+                                "structural_damping": Number(doc="structural loss factor g"),
+                            },
                         ),
-                        "modes": Unavailable(
-                            message="elastic blade modes are not available yet; the blade "
-                            "has rigid flap (and, with rotor.hub.lag, lag) motion only"
+                        "modes": Section(
+                            attr="modes",
+                            doc="modes of the elastic blade",
+                            fields={
+                                "bending": Integer(doc="coupled flap-lag bending modes kept"),
+                                "torsion": Integer(doc="torsion modes kept"),
+                                "basis_functions": Integer(
+                                    doc="modified-Galerkin functions per direction"),
+                            },
                         ),
                     },
                     groups=(OneOf(("lock_number", "mass_per_length"), required=True),),

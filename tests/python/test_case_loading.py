@@ -415,8 +415,6 @@ def test_free_flight_trim_is_not_available_yet(base):
 @pytest.mark.parametrize(
     "path, value",
     [
-        ("rotor.blade.structure", {"r_over_R": [0, 1], "mass_per_length": [1, 1]}),
-        ("rotor.blade.modes", {"bending": 3, "torsion": 1}),
         ("rotors", [{"name": "main"}]),
     ],
 )

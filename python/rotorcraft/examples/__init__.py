@@ -28,6 +28,8 @@ _EXAMPLES: dict[str, str] = {
     "1250 rpm",
     "caradonna_tung_wake": "the Caradonna-Tung rotor with the Kocurek-Tangler prescribed vortex "
     "wake",
+    "hingeless_blade": "four-bladed hingeless rotor with an elastic blade section table, for the "
+    "blade modes and fan plot (assumed representative values)",
 }
 
 

@@ -1,0 +1,109 @@
+#include "core/structure/case_modes.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/common/error.hpp"
+
+namespace rotorcraft::structure {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+double case_rotor_speed(const io::Case& c) {
+  const auto& r = c.rotor;
+  if (io::is_set(r.omega)) return r.omega;
+  if (io::is_set(r.rpm)) return r.rpm * 2.0 * std::numbers::pi / 60.0;
+  return r.tip_speed / r.radius;
+}
+
+BladeStructure blade_structure(const io::Case& c) {
+  const auto& s = c.rotor.blade.structure;
+  require(s.given(), "rotor.blade.structure", "(not given)",
+          "a structural section table {r_over_R, mass_per_length, EI_flap, EI_lag, GJ, ...} "
+          "for the elastic blade");
+  const double R = c.rotor.radius;
+  const auto& bl = c.rotor.blade;
+  BladeStructure b;
+  b.radius = R;
+  b.structural_damping = s.structural_damping;
+  const std::size_t n = s.r_over_R.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = s.r_over_R[i];
+    b.sections.r.push_back(x * R);
+    b.sections.mass.push_back(s.mass_per_length[i]);
+    b.sections.EI_flap.push_back(s.EI_flap[i]);
+    b.sections.EI_lag.push_back(s.EI_lag[i]);
+    b.sections.GJ.push_back(s.GJ[i]);
+    // Without polar inertia the torsion modes are not available; a placeholder keeps the table
+    // valid for bending (case_modes does not compute torsion then).
+    b.sections.I_theta.push_back(s.polar_inertia.empty() ? 1.0 : s.polar_inertia[i]);
+    const double twist_deg = bl.twist_is_linear ? bl.twist_deg(0.0) * x : bl.twist_deg(x);
+    b.sections.twist.push_back(twist_deg * deg);
+  }
+  return b;
+}
+
+BendingModeOptions bending_options(const io::Case& c, double collective) {
+  const auto& h = c.rotor.hub;
+  const double R = c.rotor.radius;
+  BendingModeOptions o;
+  o.collective = collective;
+  o.basis_functions = c.rotor.blade.modes.basis_functions;
+  switch (h.type) {
+    case io::HubType::articulated:
+      o.root = RootRestraint::hinged;
+      o.flap_offset = h.flap_hinge_over_R * R;
+      o.lag_offset = h.lag_hinge_over_R * R;
+      o.flap_spring = h.flap_spring;
+      o.lag_spring = h.lag_spring;
+      break;
+    case io::HubType::hingeless:
+      o.root = RootRestraint::cantilever;
+      o.flap_offset = o.lag_offset = h.flap_hinge_over_R * R;
+      break;
+    case io::HubType::gimballed:
+    case io::HubType::teetering:
+      o.root = RootRestraint::cantilever;
+      o.flap_offset = o.lag_offset = 0.0;
+      break;
+  }
+  return o;
+}
+
+TorsionModeOptions torsion_options(const io::Case& c) {
+  const auto& h = c.rotor.hub;
+  TorsionModeOptions o;
+  o.offset = (io::is_set(h.pitch_bearing_over_R) ? h.pitch_bearing_over_R : h.flap_hinge_over_R) *
+             c.rotor.radius;
+  o.control_stiffness = io::is_set(h.control_stiffness) ? h.control_stiffness : -1.0;
+  o.basis_functions = c.rotor.blade.modes.basis_functions;
+  return o;
+}
+
+CaseModes case_modes(const io::Case& c, double rotor_speed, double collective) {
+  CaseModes out;
+  out.rotor_speed = std::isnan(rotor_speed) ? case_rotor_speed(c) : rotor_speed;
+  out.collective = std::isnan(collective) ? c.controls.collective_deg * deg : collective;
+  const BladeStructure b = blade_structure(c);
+  const auto& m = c.rotor.blade.modes;
+  BendingModes all = bending_modes(b, out.rotor_speed, bending_options(c, out.collective));
+  const int nb = std::min<int>(m.bending, static_cast<int>(all.omega.size()));
+  auto keep = [](Eigen::MatrixXd& x, int n) { x = x.leftCols(n).eval(); };
+  all.omega = all.omega.head(nb).eval();
+  all.per_rev = all.per_rev.head(nb).eval();
+  for (auto* x : {&all.flap, &all.lag, &all.flap_slope, &all.lag_slope, &all.flap_curvature,
+                  &all.lag_curvature, &all.coefficients})
+    keep(*x, nb);
+  out.bending = std::move(all);
+  if (m.torsion > 0 && !c.rotor.blade.structure.polar_inertia.empty()) {
+    TorsionModes t = torsion_modes(b, torsion_options(c));
+    const int nt = std::min<int>(m.torsion, static_cast<int>(t.omega.size()));
+    t.omega = t.omega.head(nt).eval();
+    keep(t.theta, nt);
+    keep(t.coefficients, nt);
+    out.torsion = std::move(t);
+  }
+  return out;
+}
+
+}  // namespace rotorcraft::structure
