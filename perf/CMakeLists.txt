@@ -26,3 +26,8 @@ target_link_libraries(rotorcraft_bench_proximity PRIVATE rotorcraft::wake_kernel
 add_executable(rotorcraft_bench_free_wake bench_free_wake.cpp)
 target_link_libraries(rotorcraft_bench_free_wake PRIVATE rotorcraft::core rotorcraft_flags
   benchmark::benchmark)
+
+# Blade modes (issue 6): modified-Galerkin bending and torsion modes, fan plot.
+add_executable(rotorcraft_bench_modes bench_modes.cpp)
+target_link_libraries(rotorcraft_bench_modes PRIVATE rotorcraft::core rotorcraft_flags
+  benchmark::benchmark)

@@ -15,7 +15,8 @@
 #  - rotorcraft_bench_free_wake: one free-wake iteration (relaxation, age integration) with the
 #    Biot-Savart share, and a free-wake trim of the model
 #    rotor, on 1 and 2 threads.
-# Usage: perf/run_benchmarks.sh [trim|wake|wakeinflow|proximity|freewake|all] [extra flags]
+#  - rotorcraft_bench_modes: blade bending and torsion modes and a fan plot, one thread.
+# Usage: perf/run_benchmarks.sh [trim|wake|wakeinflow|proximity|freewake|modes|all] [flags]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${root}/build-perf"
@@ -25,7 +26,7 @@ which="${1:-all}"
 
 cmake -S "${root}" -B "${build}" -DCMAKE_BUILD_TYPE=Release -DROTORCRAFT_BUILD_PERF=ON
 cmake --build "${build}" --target rotorcraft_bench_trim rotorcraft_bench_wake_kernels \
-  rotorcraft_bench_wake_inflow rotorcraft_bench_proximity rotorcraft_bench_free_wake -j "${jobs}"
+  rotorcraft_bench_wake_inflow rotorcraft_bench_proximity rotorcraft_bench_free_wake rotorcraft_bench_modes -j "${jobs}"
 
 if [ "${which}" = trim ] || [ "${which}" = all ]; then
   # Repetitions give a median less sensitive to a busy machine; the per-run table is kept too.
@@ -46,4 +47,7 @@ if [ "${which}" = proximity ] || [ "${which}" = all ]; then
 fi
 if [ "${which}" = freewake ] || [ "${which}" = all ]; then
   "${build}/perf/rotorcraft_bench_free_wake" --benchmark_counters_tabular=true "$@"
+fi
+if [ "${which}" = modes ] || [ "${which}" = all ]; then
+  "${build}/perf/rotorcraft_bench_modes" --benchmark_counters_tabular=true "$@"
 fi

@@ -1,5 +1,6 @@
 #include "core/structure/beam_functions.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -7,8 +8,9 @@
 
 namespace rotorcraft::structure {
 
-double beam_eigenvalue(BeamEnd end, int n) {
-  require(n >= 1, "beam mode number", n, "must be >= 1");
+namespace {
+
+double solve_eigenvalue(BeamEnd end, int n) {
   constexpr double pi = std::numbers::pi;
   // Newton on a form without overflow: cos b + 1 / cosh b (clamped-free) and
   // sin b - cos b tanh b (pinned-free); the roots approach (2n - 1) pi / 2 and (4n + 1) pi / 4.
@@ -29,6 +31,25 @@ double beam_eigenvalue(BeamEnd end, int n) {
     if (std::abs(step) < 1e-15 * b) break;
   }
   return b;
+}
+
+constexpr int kTabulated = 64;
+
+}  // namespace
+
+double beam_eigenvalue(BeamEnd end, int n) {
+  require(n >= 1, "beam mode number", n, "must be >= 1");
+  // The first modes of both ends, solved once (thread-safe static initialisation): the basis
+  // functions are evaluated at every quadrature point.
+  static const auto table = [] {
+    std::array<std::array<double, kTabulated>, 2> t{};
+    for (int e = 0; e < 2; ++e)
+      for (int k = 0; k < kTabulated; ++k)
+        t[e][k] = solve_eigenvalue(e == 0 ? BeamEnd::clamped_free : BeamEnd::pinned_free, k + 1);
+    return t;
+  }();
+  if (n <= kTabulated) return table[end == BeamEnd::clamped_free ? 0 : 1][n - 1];
+  return solve_eigenvalue(end, n);
 }
 
 std::array<double, 3> beam_function(BeamEnd end, int n, double x) {

@@ -54,19 +54,29 @@ std::vector<QuadraturePoint> span_quadrature(const BladeStructure& b, double lo,
                           [](double a, double c) { return std::abs(a - c) < 1e-13; }),
               edges.end());
   const int G = 6;
+  static const numerics::Quadrature unit = numerics::gauss_legendre(G, 0.0, 1.0);
+  auto rule = [](double a, double c) {
+    numerics::Quadrature g = unit;
+    for (int i = 0; i < G; ++i) {
+      g.nodes[i] = a + (c - a) * unit.nodes[i];
+      g.weights[i] = (c - a) * unit.weights[i];
+    }
+    return g;
+  };
   std::vector<QuadraturePoint> q;
   std::vector<double> tension_at_edge(edges.size(), 0.0);
-  // m rho is integrated exactly enough by the same rule (m piecewise linear inside a panel).
+  // m rho is integrated exactly by the same rule (m is linear inside a panel).
   auto m_rho = [&](double a, double c) {
-    const auto g = numerics::gauss_legendre(G, a, c);
+    const auto g = rule(a, c);
     double s = 0;
-    for (int i = 0; i < G; ++i) s += g.weights[i] * section_at(b.sections, g.nodes[i]).mass * g.nodes[i];
+    for (int i = 0; i < G; ++i)
+      s += g.weights[i] * section_at(b.sections, g.nodes[i]).mass * g.nodes[i];
     return s;
   };
   for (std::size_t p = edges.size() - 1; p-- > 0;)
     tension_at_edge[p] = tension_at_edge[p + 1] + m_rho(edges[p], edges[p + 1]);
   for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
-    const auto g = numerics::gauss_legendre(G, edges[p], edges[p + 1]);
+    const auto g = rule(edges[p], edges[p + 1]);
     for (int i = 0; i < G; ++i)
       q.push_back({g.nodes[i], g.weights[i],
                    tension_at_edge[p + 1] + m_rho(g.nodes[i], edges[p + 1]),
@@ -119,9 +129,26 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
   const double W2 = rotor_speed * rotor_speed;
   const auto points = span_quadrature(blade, std::min(o.flap_offset, o.lag_offset), o.panels,
                                       {o.flap_offset, o.lag_offset});
-  std::vector<std::array<double, 3>> f(N);
+  // Per point: each direction's function values, slopes and curvatures as vectors, then rank-one
+  // updates of the blocks (the w-w and v-v blocks of B, D, C; every block of A).
+  const int n_dir[2] = {basis[0].count(), basis[1].count()};
+  const int c_off[2] = {0, Nw};
+  const int rigid = hinged ? 1 : 0;  // leading function without curvature (no moment unknown)
+  const int d_off[2] = {0, n_dir[0] - rigid};
+  Eigen::VectorXd f0[2], f1[2], f2[2];
+  for (int d = 0; d < 2; ++d) {
+    f0[d].resize(n_dir[d]);
+    f1[d].resize(n_dir[d]);
+    f2[d].resize(n_dir[d]);
+  }
   for (const auto& q : points) {
-    for (int u = 0; u < N; ++u) f[u] = basis[dir(u)].eval(fn(u), q.r);
+    for (int d = 0; d < 2; ++d)
+      for (int j = 0; j < n_dir[d]; ++j) {
+        const auto v = basis[d].eval(j, q.r);
+        f0[d][j] = v[0];
+        f1[d][j] = v[1];
+        f2[d][j] = v[2];
+      }
     // Stiffness dyadic in (w, v), rotated by the pitch; its inverse (the compliance) enters A.
     const double th = o.collective + q.s.twist, c = std::cos(th), s = std::sin(th);
     const double Eww = q.s.EI_flap * c * c + q.s.EI_lag * s * s;
@@ -129,19 +156,21 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
     const double Ewv = (q.s.EI_lag - q.s.EI_flap) * s * c;
     const double det = Eww * Evv - Ewv * Ewv;
     const double compliance[2][2] = {{Evv / det, -Ewv / det}, {-Ewv / det, Eww / det}};
-    for (int k = 0; k < N; ++k)
-      for (int i = 0; i < N; ++i) {
-        if (dir(k) == dir(i)) {
-          const double fk = f[k][0], fi = f[i][0];
-          B(k, i) += q.weight * q.s.mass * fk * fi;
-          D(k, i) += q.weight * W2 *
-                     (q.tension * f[k][1] * f[i][1] - (dir(k) == 1 ? q.s.mass * fk * fi : 0.0));
-          if (moment_index[i] >= 0) C(k, moment_index[i]) += q.weight * f[k][2] * f[i][2];
-        }
-        if (moment_index[k] >= 0 && moment_index[i] >= 0)
-          A(moment_index[k], moment_index[i]) +=
-              q.weight * f[k][2] * compliance[dir(k)][dir(i)] * f[i][2];
+    for (int d = 0; d < 2; ++d) {
+      const int n = n_dir[d], ne = n - rigid;
+      const double m = q.weight * q.s.mass;
+      B.block(c_off[d], c_off[d], n, n).noalias() += m * f0[d] * f0[d].transpose();
+      D.block(c_off[d], c_off[d], n, n).noalias() +=
+          (q.weight * W2 * q.tension) * f1[d] * f1[d].transpose();
+      if (d == 1) D.block(c_off[d], c_off[d], n, n).noalias() -= (W2 * m) * f0[d] * f0[d].transpose();
+      C.block(c_off[d], d_off[d], n, ne).noalias() +=
+          q.weight * f2[d] * f2[d].tail(ne).transpose();
+      for (int e = 0; e < 2; ++e) {
+        const int nf = n_dir[e] - rigid;
+        A.block(d_off[d], d_off[e], ne, nf).noalias() +=
+            (q.weight * compliance[d][e]) * f2[d].tail(ne) * f2[e].tail(nf).transpose();
       }
+    }
   }
   if (hinged) {
     // M(e) = K_s eta'(e) in the boundary term f_k'(e) M(e) of the integration by parts.
@@ -217,11 +246,13 @@ TorsionModes torsion_modes(const BladeStructure& blade, const TorsionModeOptions
   const int first = spring ? 1 : 0, Ne = N - first;
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(N, N), C = Eigen::MatrixXd::Zero(N, Ne);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(Ne, Ne), D = Eigen::MatrixXd::Zero(N, N);
+  std::vector<std::array<double, 2>> f(N);
   for (const auto& q : span_quadrature(blade, e, o.panels, {})) {
+    for (int u = 0; u < N; ++u) f[u] = eval(u, q.r);
     for (int k = 0; k < N; ++k) {
-      const auto fk = eval(k, q.r);
+      const auto& fk = f[k];
       for (int i = 0; i < N; ++i) {
-        const auto fi = eval(i, q.r);
+        const auto& fi = f[i];
         B(k, i) += q.weight * q.s.I_theta * fk[0] * fi[0];
         if (i >= first) C(k, i - first) += q.weight * fk[1] * fi[1];
         if (k >= first && i >= first) A(k - first, i - first) += q.weight * fk[1] * fi[1] / q.s.GJ;
