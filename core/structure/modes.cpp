@@ -194,8 +194,13 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
                                 : Eigen::VectorXd::Constant(N, NAN);
   out.coefficients = eig.eigenvectors();
   const double lo = std::min(o.flap_offset, o.lag_offset);
-  out.r = radial_grid(lo, R, o.shape_points);
-  const int P = o.shape_points;
+  if (o.shape_radii.empty()) {
+    out.r = radial_grid(lo, R, o.shape_points);
+  } else {
+    out.r = Eigen::Map<const Eigen::VectorXd>(o.shape_radii.data(),
+                                              static_cast<Eigen::Index>(o.shape_radii.size()));
+  }
+  const int P = static_cast<int>(out.r.size());
   for (auto* m : {&out.flap, &out.lag, &out.flap_slope, &out.lag_slope, &out.flap_curvature,
                   &out.lag_curvature})
     m->setZero(P, N);
@@ -209,7 +214,11 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
     }
   // Unit deflection at the tip: the larger tip component is +1.
   for (int j = 0; j < N; ++j) {
-    const double w = out.flap(P - 1, j), v = out.lag(P - 1, j);
+    double w = 0, v = 0;
+    for (int u = 0; u < N; ++u) {
+      const double tip = basis[dir(u)].eval(fn(u), R)[0] * out.coefficients(u, j);
+      (dir(u) == 0 ? w : v) += tip;
+    }
     const double tip = std::abs(w) >= std::abs(v) ? w : v;
     if (tip == 0.0) continue;
     for (auto* m : {&out.flap, &out.lag, &out.flap_slope, &out.lag_slope, &out.flap_curvature,
@@ -217,6 +226,10 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
       m->col(j) /= tip;
     out.coefficients.col(j) /= tip;
   }
+  out.generalized_mass = (out.coefficients.transpose() * B * out.coefficients).diagonal();
+  out.flap_root_slope = Eigen::VectorXd::Zero(N);
+  for (int u = 0; u < Nw; ++u)
+    out.flap_root_slope += basis[0].eval(fn(u), basis[0].e)[1] * out.coefficients.row(u).transpose();
   return out;
 }
 

@@ -38,6 +38,7 @@ struct BendingModeOptions {
   int panels = 64;            // quadrature panels over the span (6 Gauss points each), besides
                               // the splits at every station of the table
   int shape_points = 51;      // radial points of the returned mode shapes
+  std::vector<double> shape_radii;  // m; when given, the shapes at these radii instead
 };
 
 struct BendingModes {
@@ -48,6 +49,8 @@ struct BendingModes {
                                     // larger tip component is +1)
   Eigen::MatrixXd flap_slope, lag_slope, flap_curvature, lag_curvature;  // d/dr, d2/dr2
   Eigen::MatrixXd coefficients;     // (basis, modes): c of each mode (flap functions first)
+  Eigen::VectorXd generalized_mass; // kg: int m (w^2 + v^2) dr of each normalised mode
+  Eigen::VectorXd flap_root_slope;  // dw/dr (1/m) just outboard of the flap root
 };
 
 // Coupled flap-lag modes at rotor speed Omega (rad/s). Throws InputError for bad options.
