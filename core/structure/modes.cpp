@@ -18,19 +18,28 @@ constexpr double pi = std::numbers::pi;
 
 // The basis functions of one direction on [e, R]: the rigid rotation (x, scaled to unit mean
 // square) first when the root is hinged, then n nonrotating uniform-beam modes; zero inboard
-// of e. eval gives f, df/dr, d2f/dr2.
+// of e. A hinge with a spring also gets the first clamped-free function (after the rigid one):
+// the pinned-free functions all have zero curvature at the hinge, while the spring's moment
+// needs EI w'' = K_s w' there; without it the frequencies converge only as 1 / n (0.2 % at
+// n = 16). eval gives f, df/dr, d2f/dr2.
 struct Basis {
   double e = 0, L = 1;
   bool hinged = false;
   int elastic = 0;
-  int count() const { return elastic + (hinged ? 1 : 0); }
-  bool is_elastic(int j) const { return !hinged || j > 0; }
+  bool spring = false;
+  int first_elastic() const { return (hinged ? 1 : 0) + (hinged && spring ? 1 : 0); }
+  int count() const { return elastic + first_elastic(); }
   std::array<double, 3> eval(int j, double r) const {
     if (r < e) return {0.0, 0.0, 0.0};
     const double x = (r - e) / L;
     if (hinged && j == 0) return {std::sqrt(3.0) * x, std::sqrt(3.0) / L, 0.0};
-    const int n = hinged ? j : j + 1;
-    const auto f = beam_function(hinged ? BeamEnd::pinned_free : BeamEnd::clamped_free, n, x);
+    std::array<double, 3> f;
+    if (hinged && spring && j == 1) {
+      f = beam_function(BeamEnd::clamped_free, 1, x);
+    } else {
+      const int n = j - first_elastic() + 1;
+      f = beam_function(hinged ? BeamEnd::pinned_free : BeamEnd::clamped_free, n, x);
+    }
     return {f[0], f[1] / L, f[2] / (L * L)};
   }
 };
@@ -113,75 +122,82 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
   require(std::isfinite(o.collective), "collective", o.collective, "a finite pitch angle (rad)");
 
   const bool hinged = o.root == RootRestraint::hinged;
-  const Basis basis[2] = {{o.flap_offset, R - o.flap_offset, hinged, o.basis_functions},
-                          {o.lag_offset, R - o.lag_offset, hinged, o.basis_functions}};
+  const Basis basis[2] = {
+      {o.flap_offset, R - o.flap_offset, hinged, o.basis_functions, o.flap_spring > 0},
+      {o.lag_offset, R - o.lag_offset, hinged, o.basis_functions, o.lag_spring > 0}};
   const int Nw = basis[0].count(), N = Nw + basis[1].count();
-  // Unknown u: direction dir(u), function fn(u); elastic ones also carry a moment unknown.
+  // Moment functions of each direction: the curvatures of its functions but the rigid rotation.
+  const double spring[2] = {o.flap_spring, o.lag_spring};
+  const int rigid = hinged ? 1 : 0;
+  const int n_dir[2] = {basis[0].count(), basis[1].count()};
+  const int n_moment[2] = {n_dir[0] - rigid, n_dir[1] - rigid};
+  const int Ne = n_moment[0] + n_moment[1];
   auto dir = [Nw](int u) { return u < Nw ? 0 : 1; };
   auto fn = [Nw](int u) { return u < Nw ? u : u - Nw; };
-  std::vector<int> moment_index(N, -1);
-  int Ne = 0;
-  for (int u = 0; u < N; ++u)
-    if (basis[dir(u)].is_elastic(fn(u))) moment_index[u] = Ne++;
-
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(N, N), D = Eigen::MatrixXd::Zero(N, N);
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(N, Ne), A = Eigen::MatrixXd::Zero(Ne, Ne);
   const double W2 = rotor_speed * rotor_speed;
   const auto points = span_quadrature(blade, std::min(o.flap_offset, o.lag_offset), o.panels,
                                       {o.flap_offset, o.lag_offset});
-  // Per point: each direction's function values, slopes and curvatures as vectors, then rank-one
-  // updates of the blocks (the w-w and v-v blocks of B, D, C; every block of A).
-  const int n_dir[2] = {basis[0].count(), basis[1].count()};
+  // Per point: each direction's function values, slopes and curvatures, and its moment
+  // functions, as vectors; then rank-one updates of the blocks (the w-w and v-v blocks of B, D,
+  // C; every block of A).
   const int c_off[2] = {0, Nw};
-  const int rigid = hinged ? 1 : 0;  // leading function without curvature (no moment unknown)
-  const int d_off[2] = {0, n_dir[0] - rigid};
-  Eigen::VectorXd f0[2], f1[2], f2[2];
+  const int d_off[2] = {0, n_moment[0]};
+  Eigen::VectorXd f0[2], f1[2], f2[2], g[2];
   for (int d = 0; d < 2; ++d) {
     f0[d].resize(n_dir[d]);
     f1[d].resize(n_dir[d]);
     f2[d].resize(n_dir[d]);
+    g[d].resize(n_moment[d]);
   }
   for (const auto& q : points) {
-    for (int d = 0; d < 2; ++d)
+    for (int d = 0; d < 2; ++d) {
       for (int j = 0; j < n_dir[d]; ++j) {
         const auto v = basis[d].eval(j, q.r);
         f0[d][j] = v[0];
         f1[d][j] = v[1];
         f2[d][j] = v[2];
       }
+      g[d].tail(n_dir[d] - rigid) = f2[d].tail(n_dir[d] - rigid);
+    }
     // Stiffness dyadic in (w, v), rotated by the pitch; its inverse (the compliance) enters A.
     const double th = o.collective + q.s.twist, c = std::cos(th), s = std::sin(th);
     const double Eww = q.s.EI_flap * c * c + q.s.EI_lag * s * s;
     const double Evv = q.s.EI_flap * s * s + q.s.EI_lag * c * c;
     const double Ewv = (q.s.EI_lag - q.s.EI_flap) * s * c;
     const double det = Eww * Evv - Ewv * Ewv;
-    const double compliance[2][2] = {{Evv / det, -Ewv / det}, {-Ewv / det, Eww / det}};
+    double compliance[2][2] = {{Evv / det, -Ewv / det}, {-Ewv / det, Eww / det}};
+    // Between different flap and lag offsets only one direction bends; the other's deflection
+    // is held by the root there (its moment reacted by the hub), so the active direction's
+    // compliance is 1 / EI_dd, not the full inverse's entry.
+    const bool active[2] = {q.r >= basis[0].e, q.r >= basis[1].e};
+    if (active[0] != active[1]) {
+      compliance[0][0] = active[0] ? 1.0 / Eww : 0.0;
+      compliance[1][1] = active[1] ? 1.0 / Evv : 0.0;
+      compliance[0][1] = compliance[1][0] = 0.0;
+    }
     for (int d = 0; d < 2; ++d) {
-      const int n = n_dir[d], ne = n - rigid;
+      const int n = n_dir[d];
       const double m = q.weight * q.s.mass;
       B.block(c_off[d], c_off[d], n, n).noalias() += m * f0[d] * f0[d].transpose();
       D.block(c_off[d], c_off[d], n, n).noalias() +=
           (q.weight * W2 * q.tension) * f1[d] * f1[d].transpose();
       if (d == 1) D.block(c_off[d], c_off[d], n, n).noalias() -= (W2 * m) * f0[d] * f0[d].transpose();
-      C.block(c_off[d], d_off[d], n, ne).noalias() +=
-          q.weight * f2[d] * f2[d].tail(ne).transpose();
-      for (int e = 0; e < 2; ++e) {
-        const int nf = n_dir[e] - rigid;
-        A.block(d_off[d], d_off[e], ne, nf).noalias() +=
-            (q.weight * compliance[d][e]) * f2[d].tail(ne) * f2[e].tail(nf).transpose();
-      }
+      C.block(c_off[d], d_off[d], n, n_moment[d]).noalias() += q.weight * f2[d] * g[d].transpose();
+      for (int e = 0; e < 2; ++e)
+        A.block(d_off[d], d_off[e], n_moment[d], n_moment[e]).noalias() +=
+            (q.weight * compliance[d][e]) * g[d] * g[e].transpose();
     }
   }
   if (hinged) {
     // M(e) = K_s eta'(e) in the boundary term f_k'(e) M(e) of the integration by parts.
-    const double spring[2] = {o.flap_spring, o.lag_spring};
-    for (int k = 0; k < N; ++k)
-      for (int i = 0; i < N; ++i)
-        if (dir(k) == dir(i)) {
-          const double e = basis[dir(k)].e;
-          D(k, i) += spring[dir(k)] * basis[dir(k)].eval(fn(k), e)[1] *
-                     basis[dir(k)].eval(fn(i), e)[1];
-        }
+    for (int d = 0; d < 2; ++d) {
+      Eigen::VectorXd root(n_dir[d]);
+      for (int j = 0; j < n_dir[d]; ++j) root[j] = basis[d].eval(j, basis[d].e)[1];
+      D.block(c_off[d], c_off[d], n_dir[d], n_dir[d]).noalias() +=
+          spring[d] * root * root.transpose();
+    }
   }
   const Eigen::MatrixXd K = C * A.ldlt().solve(C.transpose()) + D;
   const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());

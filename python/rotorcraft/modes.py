@@ -99,7 +99,8 @@ class FanPlot:
     """Frequencies against rotor speed: ``rotor_speed_fraction`` (of the case's speed),
     ``frequencies_per_rev_nominal`` (omega / Omega_nominal: the usual fan-plot axis, with the
     per-rev lines n Omega / Omega_nominal), ``frequencies_hz``, and ``kind`` per mode at the
-    nominal speed. Bending modes first, then torsion."""
+    nominal speed (sorted by frequency at each speed: where two modes veer, a curve changes
+    kind along the sweep). Bending modes first, then torsion."""
 
     nominal_rotor_speed: float
     rotor_speed_fraction: np.ndarray  # (S,)
@@ -139,13 +140,14 @@ def fan_plot(case: CaseSource, rotor_speed_fractions: Sequence[float] = tuple(np
         raise CaseError(f"rotor_speed_fractions: got {rotor_speed_fractions!r}; expected a list "
                         "of fractions >= 0 of the case's rotor speed", "rotor_speed_fractions")
     rows = []
-    labels: tuple[str, ...] = ()
     for f in fractions:
         m = _modes(core, core.rotor.radius, f * nominal, theta)
         rows.append(np.concatenate([m.frequencies_hz, m.torsion_frequencies_hz]))
-        if not labels or f == fractions[-1]:
-            labels = _labels(m.kind) + tuple(
-                f"torsion {i + 1}" for i in range(m.torsion_frequencies_hz.size))
+    # Labels from the modes at the nominal speed (the kind of a mode can change along the sweep
+    # where two modes veer).
+    at_nominal = _modes(core, core.rotor.radius, nominal, theta)
+    labels = _labels(at_nominal.kind) + tuple(
+        f"torsion {i + 1}" for i in range(at_nominal.torsion_frequencies_hz.size))
     hz = np.array(rows)
     return FanPlot(nominal_rotor_speed=nominal, rotor_speed_fraction=fractions,
                    frequencies_hz=hz, frequencies_per_rev_nominal=hz * 2 * math.pi / nominal,

@@ -4,8 +4,9 @@
 # stiff root section (0 - 0.1 R: 5 x the bending stiffness, 2.5 x the mass) and a uniform blade
 # outboard: 6 kg/m, EI_flap 1.2e4 N m^2, EI_lag 2.0e5 N m^2, GJ 2.5e4 N m^2, polar inertia
 # 0.1 kg m. The blade is cantilevered at the 0.05 R hub (rotor.hub.flap_hinge_over_R: the stiff
-# hub's offset). The first flap mode is about 1.1 / rev, the first lag mode about 0.7 / rev
-# (soft in plane), the first torsion about 3.6 / rev.
+# hub's offset). At 8 deg collective the first lag mode is 0.91 / rev (soft in plane), the
+# first flap mode 1.13 / rev, the second flap 2.9 / rev and the first (nonrotating) torsion
+# 4.0 / rev.
 name: hingeless rotor, elastic blade (modes)
 rotor:
   blades: 4
