@@ -1,26 +1,78 @@
 #include "core/rotor/elastic_blade.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/error.hpp"
 
 namespace rotorcraft::rotor {
 
-ModalBlade modal_blade(const RotorModel& model, const structure::BendingModes& modes,
-                       double rotor_speed) {
-  const int P = static_cast<int>(model.points.size());
-  require(modes.r.size() == P, "mode shapes", modes.r.size(),
-          "evaluated at the model's " + std::to_string(P) + " radial points (shape_radii)");
-  require(rotor_speed > 0, "rotor_speed", rotor_speed, "the modes of a rotating blade (> 0)");
-  const double R = model.radius;
-  const double rho_R3 = model.density * R * R * R;
+namespace {
+
+Eigen::MatrixXd columns(const Eigen::MatrixXd& x, const std::vector<int>& keep) {
+  Eigen::MatrixXd out(x.rows(), static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t j = 0; j < keep.size(); ++j) out.col(static_cast<Eigen::Index>(j)) = x.col(keep[j]);
+  return out;
+}
+
+Eigen::VectorXd entries(const Eigen::VectorXd& x, const std::vector<int>& keep) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t j = 0; j < keep.size(); ++j) out[static_cast<Eigen::Index>(j)] = x[keep[j]];
+  return out;
+}
+
+}  // namespace
+
+ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure& blade,
+                       structure::BendingModeOptions o, int count, const std::vector<int>& keep) {
+  const double R = model.radius, Omega = model.omega;
+  require(std::abs(blade.radius - R) <= 1e-9 * R, "blade structure radius", blade.radius,
+          "the rotor radius " + std::to_string(R) + " m");
+  o.shape_radii.clear();
+  for (const auto& p : model.points) o.shape_radii.push_back(p.r * R);
+  const structure::BendingModes at_points = structure::bending_modes(blade, Omega, o);
+  const double lo = std::min(o.flap_offset, o.lag_offset);
+  const int G = 101;
+  o.shape_radii.clear();
+  for (int i = 0; i < G; ++i) o.shape_radii.push_back(lo + (R - lo) * i / (G - 1));
+  const structure::BendingModes on_grid = structure::bending_modes(blade, Omega, o);
+  std::vector<int> k = keep;
+  if (k.empty()) {
+    require(count >= 1 && count <= at_points.omega.size(), "rotor.blade.modes.bending", count,
+            "between 1 and " + std::to_string(at_points.omega.size()) + " modes");
+    for (int j = 0; j < count; ++j) k.push_back(j);
+  }
+  for (int j : k)
+    require(j >= 0 && j < at_points.omega.size(), "mode index", j, "an existing mode");
+  const double rho_R2 = model.density * R * R, rho_R3 = rho_R2 * R;
   ModalBlade b;
-  b.nu2 = (modes.omega / rotor_speed).array().square();
-  b.mass = modes.generalized_mass / rho_R3;
-  b.w = modes.flap;
-  b.v = modes.lag;
-  b.w_slope = modes.flap_slope * R;  // d / d(r / R)
-  b.root_slope = modes.flap_root_slope * R;
+  b.nu2 = (entries(at_points.omega, k) / Omega).array().square();
+  b.mass = entries(at_points.generalized_mass, k) / rho_R3;
+  b.w = columns(at_points.flap, k);
+  b.v = columns(at_points.lag, k);
+  b.w_slope = columns(at_points.flap_slope, k) * R;  // d / d(r / R)
+  b.v_slope = columns(at_points.lag_slope, k) * R;
+  b.root_slope = entries(at_points.flap_root_slope, k) * R;
+  b.flap_tip = columns(on_grid.flap, k).row(G - 1).transpose();
+  b.flap_root = o.flap_offset / R;
+  b.grid_r = on_grid.r / R;
+  b.grid_w = columns(on_grid.flap, k);
+  b.grid_v = columns(on_grid.lag, k);
+  b.grid_w_slope = columns(on_grid.flap_slope, k) * R;
+  b.grid_v_slope = columns(on_grid.lag_slope, k) * R;
+  b.grid_weight = Eigen::VectorXd::Constant(G, (R - lo) / R / (G - 1));
+  b.grid_weight[0] *= 0.5;
+  b.grid_weight[G - 1] *= 0.5;
+  b.grid_mass.resize(G);
+  for (int i = 0; i < G; ++i)
+    b.grid_mass[i] = structure::section_at(blade.sections, on_grid.r[i]).mass / rho_R2;
+  // Inboard of the offset the blade does not deflect: its centrifugal force only.
+  const int n_in = 32;
+  for (int i = 0; i < n_in; ++i) {
+    const double r = (lo / R) * (i + 0.5) / n_in;
+    b.inboard_centrifugal +=
+        (lo / R) / n_in * r * structure::section_at(blade.sections, r * R).mass / rho_R2;
+  }
   return b;
 }
 
@@ -38,6 +90,9 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   // Damping estimate: the aerodynamic damping of linear lift, (1 / M_k) int 1/2 a c r w_k^2 dr
   // (the rigid blade's gamma / 8 for the rigid flap mode), and profile-drag damping of the lag
   // part with c_d ~ 0.01.
+  has_lag_motion_ = modes_.grid_v.size() > 0 && modes_.grid_v.cwiseAbs().maxCoeff() > 0.0;
+  shortening_.resize(modes_.grid_r.size());
+  shortening_rate_.resize(modes_.grid_r.size());
   C_ = Eigen::MatrixXd::Zero(n, n);
   for (int k = 0; k < n; ++k) {
     double c = 0;
@@ -81,6 +136,120 @@ SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::
   return v;
 }
 
+Eigen::VectorXd ElasticBladeComponent::flap_combination() const {
+  return modes_.flap_tip / (1.0 - modes_.flap_root);
+}
+
+BladeMotion ElasticBladeComponent::motion(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+                                          const Eigen::VectorXd& q_ddot) const {
+  BladeMotion m;
+  m.q = q;
+  m.q_dot = q_dot;
+  m.q_ddot = q_ddot.size() == q.size() ? q_ddot : Eigen::VectorXd::Zero(q.size());
+  const Eigen::VectorXd c = flap_combination();
+  m.beta = c.dot(q);
+  m.beta_dot = c.dot(q_dot);
+  m.beta_ddot = c.dot(m.q_ddot);
+  return m;
+}
+
+void ElasticBladeComponent::sections(double psi, const BladeMotion& m,
+                                     std::vector<aero::SectionLoads>& loads,
+                                     std::vector<SectionVelocity>* vel) const {
+  for (std::size_t i = 0; i < model_.points.size(); ++i) {
+    const auto& p = model_.points[i];
+    const SectionVelocity v = velocity(static_cast<int>(i), psi, m.q, m.q_dot);
+    loads[i] = aero::section_loads(p, section_options_, v.theta, v.u_T, v.u_P, v.u_R);
+    if (vel) (*vel)[i] = v;
+  }
+}
+
+void ElasticBladeComponent::foreshortening(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+                                           Eigen::VectorXd& s, Eigen::VectorXd& s_dot,
+                                           const Eigen::VectorXd* q_ddot,
+                                           Eigen::VectorXd* s_ddot) const {
+  // s(r) = 1/2 int_e^r (w'^2 + v'^2) dr, its rate int (w' w_dot' + v' v_dot') dr and (when
+  // q_ddot is given) its acceleration int (w' w_ddot' + w_dot'^2 + v' v_ddot' + v_dot'^2) dr,
+  // on the grid by the trapezoidal rule.
+  const Eigen::Index G = modes_.grid_r.size();
+  double a_prev = 0.0, b_prev = 0.0, c_prev = 0.0;
+  for (Eigen::Index i = 0; i < G; ++i) {
+    const double ws = modes_.grid_w_slope.row(i).dot(q), vs = modes_.grid_v_slope.row(i).dot(q);
+    const double wr = modes_.grid_w_slope.row(i).dot(q_dot);
+    const double vr = modes_.grid_v_slope.row(i).dot(q_dot);
+    const double a = 0.5 * (ws * ws + vs * vs), b = ws * wr + vs * vr;
+    double c = 0.0;
+    if (q_ddot)
+      c = ws * modes_.grid_w_slope.row(i).dot(*q_ddot) + wr * wr +
+          vs * modes_.grid_v_slope.row(i).dot(*q_ddot) + vr * vr;
+    if (i == 0) {
+      s[0] = s_dot[0] = 0.0;
+      if (s_ddot) (*s_ddot)[0] = 0.0;
+    } else {
+      const double dr = modes_.grid_r[i] - modes_.grid_r[i - 1];
+      s[i] = s[i - 1] + 0.5 * (a_prev + a) * dr;
+      s_dot[i] = s_dot[i - 1] + 0.5 * (b_prev + b) * dr;
+      if (s_ddot) (*s_ddot)[i] = (*s_ddot)[i - 1] + 0.5 * (c_prev + c) * dr;
+    }
+    a_prev = a;
+    b_prev = b;
+    c_prev = c;
+  }
+}
+
+RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
+                                            const std::vector<aero::SectionLoads>& loads) const {
+  const Eigen::Index G = modes_.grid_r.size();
+  Eigen::VectorXd shortening(G), rate(G), acceleration(G);
+  foreshortening(m.q, m.q_dot, shortening, rate, &m.q_ddot, &acceleration);
+  auto shortened = [&](double r) {  // linear interpolation on the grid (0 inboard of it)
+    if (r <= modes_.grid_r[0]) return 0.0;
+    const double x = (r - modes_.grid_r[0]) / (modes_.grid_r[G - 1] - modes_.grid_r[0]) * (G - 1);
+    const Eigen::Index j = std::min<Eigen::Index>(static_cast<Eigen::Index>(x), G - 2);
+    const double f = x - static_cast<double>(j);
+    return (1 - f) * shortening[j] + f * shortening[j + 1];
+  };
+  Eigen::Vector3d force(modes_.inboard_centrifugal, 0.0, 0.0);
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < G; ++i) {
+    const double w = modes_.grid_w.row(i).dot(m.q), v = modes_.grid_v.row(i).dot(m.q);
+    const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
+    const double w_ddot = modes_.grid_w.row(i).dot(m.q_ddot);
+    const double v_ddot = modes_.grid_v.row(i).dot(m.q_ddot);
+    const double x = modes_.grid_r[i] - shortening[i];
+    const double mass = modes_.grid_weight[i] * modes_.grid_mass[i];
+    // With the radial motion -s of the shortening: its acceleration -s'' and its Coriolis force
+    // 2 s' (the rigid blade's 2 beta beta').
+    const Eigen::Vector3d f = mass * Eigen::Vector3d(x + 2.0 * v_dot + acceleration[i],
+                                                     v - v_ddot + 2.0 * rate[i], -w_ddot);
+    force += f;
+    moment += Eigen::Vector3d(x, v, w).cross(f);
+  }
+  for (std::size_t i = 0; i < model_.points.size(); ++i) {
+    const auto& p = model_.points[i];
+    const auto& s = loads[i];
+    const Eigen::Index row = static_cast<Eigen::Index>(i);
+    const double ws = modes_.w_slope.row(row).dot(m.q), vs = modes_.v_slope.row(row).dot(m.q);
+    const Eigen::Vector3d u = Eigen::Vector3d(1.0, vs, ws).normalized();
+    const Eigen::Vector3d n = Eigen::Vector3d(-ws, 0.0, 1.0).normalized();
+    const Eigen::Vector3d t = Eigen::Vector3d(-vs, 1.0, 0.0).normalized();
+    const Eigen::Vector3d fa = p.weight * (s.fz * n - s.fx * t + s.fr * u);
+    const Eigen::Vector3d pos(p.r - shortened(p.r), modes_.v.row(row).dot(m.q),
+                              modes_.w.row(row).dot(m.q));
+    force += fa;
+    aero_moment += pos.cross(fa);
+  }
+  moment += aero_moment;
+  const double c = std::cos(psi), sn = std::sin(psi);
+  Eigen::Matrix3d Rot;
+  Rot << c, -sn, 0, sn, c, 0, 0, 0, 1;
+  RootLoads out;
+  out.force = Rot * force;
+  out.moment = Rot * moment;
+  out.aero_moment = Rot * aero_moment;
+  return out;
+}
+
 void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
                                     const Eigen::VectorXd& q_dot, Eigen::VectorXd& g) const {
   g.setZero();
@@ -94,6 +263,14 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // (toward lag) against the lead deflection.
     g.noalias() += p.weight * (s.fz * modes_.w.row(row).transpose() -
                                s.fx * modes_.v.row(row).transpose());
+  }
+  // Coriolis force of the radial shortening rate on the lag deflection (the rigid blade's
+  // -2 beta beta' in the lag equation), integrated on the structural grid.
+  if (has_lag_motion_) {
+    foreshortening(q, q_dot, shortening_, shortening_rate_);
+    for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i)
+      g.noalias() += (2.0 * modes_.grid_weight[i] * modes_.grid_mass[i] * shortening_rate_[i]) *
+                     modes_.grid_v.row(i).transpose();
   }
   g = g.cwiseQuotient(modes_.mass);
 }

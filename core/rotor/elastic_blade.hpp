@@ -3,7 +3,7 @@
 // (seed Part I sections 2.2 and 2.3; issue 6 groundwork: bending only, no torsion, pitch or
 // hub degrees of freedom yet). Degrees of freedom: the modal amplitudes q_k (tip deflection / R
 // of mode k). With the rotating modes the structural and centrifugal terms are diagonal:
-//     q_k'' + nu_k^2 q_k = (1 / M_k) int (w_k F_z - v_k F_x) dr        (d/dpsi, seed units)
+//     q_k'' + nu_k^2 q_k = (1 / M_k) int (w_k F_z - v_k F_x + 2 m s' v_k) dr   (d/dpsi, seed units)
 // nu_k = omega_k / Omega, M_k = int m (w_k^2 + v_k^2) dr / (rho R^3) (the generalised mass in
 // the rigid blade's inertia unit rho R^5 / R^2), w_k, v_k the mode's flap (up) and lag (lead)
 // deflections per unit q_k, F_z the section lift-direction force and F_x the drag-direction one
@@ -11,8 +11,10 @@
 // with (r - e) beta -> w(r) and -(r - e) zeta -> v(r):
 //     u_T = r + mu_x sin psi + v',   u_P = lambda + w' + mu_x cos psi dw/dr,
 //     theta = theta_0 + theta_tw + theta_1c cos psi + theta_1s sin psi - tan(delta3) dw/dr(e).
-// Not yet (docs/theory/blade-modes.md): the Coriolis and nonlinear terms of the seed's equations,
-// torsion, the pitch and gimbal / teeter degrees of freedom, and the loads.
+// s' = int_e^r (w' w_dot' + v' v_dot') dr is the rate of radial shortening; 2 m s' the Coriolis
+// force it produces in the lead direction (the rigid blade's -2 beta beta' in its lag equation).
+// Not yet (docs/theory/blade-modes.md): torsion, the pitch and gimbal / teeter degrees of
+// freedom, the other second-order terms of the seed's equations, gravity and the lag damper.
 #include <Eigen/Core>
 #include <vector>
 
@@ -21,25 +23,39 @@
 
 namespace rotorcraft::rotor {
 
-// The modes at the model's radial points, in the seed's units.
+// The modes at the model's radial points and on a structural grid, in the seed's units.
 struct ModalBlade {
   Eigen::VectorXd nu2;       // (omega_k / Omega)^2
   Eigen::VectorXd mass;      // M_k
-  Eigen::MatrixXd w, w_slope, v;  // (points, modes): per unit q_k; slope d w / d(r / R)
+  Eigen::MatrixXd w, w_slope, v, v_slope;  // (points, modes) at the aerodynamic points, per
+                                           // unit q_k; slopes d / d(r / R)
   Eigen::VectorXd root_slope;     // d w_k / d(r / R) at the flap root (pitch-flap coupling)
+  Eigen::VectorXd flap_tip;       // w_k at the tip
+  double flap_root = 0;           // e_flap / R
+  // Structural grid for the inertial loads: radii r / R from the root offset to the tip,
+  // trapezoidal weights, mass per length m / (rho R^2), and the shapes there; plus the
+  // centrifugal force of the blade inboard of the offset (rigid), int_0^e m r dr.
+  Eigen::VectorXd grid_r, grid_weight, grid_mass;
+  Eigen::MatrixXd grid_w, grid_v, grid_w_slope, grid_v_slope;  // slopes d / d(r / R)
+  double inboard_centrifugal = 0;
 };
 
-// From modes computed at the model's points (BendingModeOptions::shape_radii = r_i R) and the
-// rotor speed they were computed at; density rho and radius R of the model.
-ModalBlade modal_blade(const RotorModel& model, const structure::BendingModes& modes,
-                       double rotor_speed);
+// The first `count` modes (or the listed ones, `keep`) of the blade at rotor speed Omega (the
+// model's if NaN) and the options' collective, root restraint and offsets, at the model's
+// radial points and on a 101-point structural grid.
+ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure& blade,
+                       structure::BendingModeOptions options, int count,
+                       const std::vector<int>& keep = {});
 
-class ElasticBladeComponent : public solvers::DynamicComponent {
+class ElasticBladeComponent : public BladeComponent {
  public:
   ElasticBladeComponent(const RotorModel& model, ModalBlade modes);
 
   void set_condition(const FlightCondition& flight, const ControlAngles& controls,
-                     const InflowField& inflow);
+                     const InflowField& inflow) override;
+  const InflowField& inflow() const override { return inflow_; }
+  const FlightCondition& flight() const override { return flight_; }
+  const ControlAngles& controls() const override { return controls_; }
 
   int dof_count() const override { return static_cast<int>(modes_.nu2.size()); }
   const Eigen::MatrixXd& mass() const override { return M_; }
@@ -48,14 +64,37 @@ class ElasticBladeComponent : public solvers::DynamicComponent {
   void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                Eigen::VectorXd& g) const override;
 
+  BladeMotion motion(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+                     const Eigen::VectorXd& q_ddot) const override;
+  void sections(double psi, const BladeMotion& m, std::vector<aero::SectionLoads>& loads,
+                std::vector<SectionVelocity>* vel = nullptr) const override;
+  // Force integration (Part II section 2.2) with the lowest-order kinematics of the deflected
+  // blade in the rotating frame (e_r, e_t toward the rotation, e_z up): position (r, v, w),
+  // inertial force per length m (x + 2 v' + s'', v - v'' + 2 s', -w''), x = r - s shortened by
+  // the deflection, s = 1/2 int (w'^2 + v'^2) dr from the root (so that the rigid flap mode's
+  // kinematics are the rigid blade's to the next order); the aerodynamic force
+  // F_z n - F_x t + F_r u in the section's axes tilted by the slopes (u along (1, dv/dr, dw/dr),
+  // n normal to it in the flap plane, t toward the leading edge), so that the rigid flap mode
+  // gives the rigid blade's thrust; the blade inboard of the offset adds its centrifugal force.
+  RootLoads root_loads(double psi, const BladeMotion& m,
+                       const std::vector<aero::SectionLoads>& loads) const override;
+  Eigen::VectorXd flap_combination() const override;
+
   // Velocities at radial point i for modal amplitudes q and rates q_dot.
   SectionVelocity velocity(int i, double psi, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& q_dot) const;
   const ModalBlade& modes() const { return modes_; }
 
  private:
+  // Radial shortening of the deflected blade on the grid and its rate (per unit psi).
+  void foreshortening(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot, Eigen::VectorXd& s,
+                      Eigen::VectorXd& s_dot, const Eigen::VectorXd* q_ddot = nullptr,
+                      Eigen::VectorXd* s_ddot = nullptr) const;
+
   const RotorModel& model_;
   ModalBlade modes_;
+  bool has_lag_motion_ = false;
+  mutable Eigen::VectorXd shortening_, shortening_rate_;  // forcing workspace (no allocation)
   aero::SectionOptions section_options_;
   FlightCondition flight_;
   ControlAngles controls_;

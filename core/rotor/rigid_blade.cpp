@@ -45,6 +45,12 @@ void RigidBladeComponent::set_condition(const FlightCondition& flight,
   inflow_ = inflow;
 }
 
+Eigen::VectorXd RigidBladeComponent::flap_combination() const {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(dof_count());
+  c[0] = 1.0;
+  return c;
+}
+
 bool RigidBladeComponent::harmonic_allowed(int dof, int n) const {
   return dof == 0 ? model_.flap_harmonic_allowed(n) : true;
 }

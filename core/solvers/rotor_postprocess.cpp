@@ -62,7 +62,7 @@ RotorSolution RotorSolver::solution() const {
   s.beta0 = loads_.beta0;
   s.beta1c = loads_.beta1c;
   s.beta1s = loads_.beta1s;
-  if (m.has_lag) {
+  if (m.has_lag && !case_.rotor.blade.structure.given()) {  // the rigid lag degree of freedom
     const auto& b = hb_->coefficients();
     s.zeta0 = b(1, 0).real();
     s.zeta1c = 2.0 * b(1, 1).real();

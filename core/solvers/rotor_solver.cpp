@@ -1,5 +1,8 @@
 #include "core/solvers/rotor_solver.hpp"
 
+#include "core/rotor/elastic_blade.hpp"
+#include "core/structure/case_modes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,7 +15,16 @@ constexpr double deg = pi / 180.0;
 
 RotorSolver::RotorSolver(const io::Case& c) : case_(c) {
   model_ = std::make_unique<rotor::RotorModel>(rotor::build_rotor_model(case_));
-  blade_ = std::make_unique<rotor::RigidBladeComponent>(*model_);
+  if (c.rotor.blade.structure.given()) {
+    // Elastic blade: the rotating modes at the case's rotor speed and initial collective (the
+    // seed computes them once, for the collective and twist given).
+    const structure::BladeStructure b = structure::blade_structure(case_);
+    const auto o = structure::bending_options(case_, case_.controls.collective_deg * deg);
+    blade_ = std::make_unique<rotor::ElasticBladeComponent>(
+        *model_, rotor::modal_blade(*model_, b, o, case_.rotor.blade.modes.bending));
+  } else {
+    blade_ = std::make_unique<rotor::RigidBladeComponent>(*model_);
+  }
   HarmonicBalanceOptions hbo;
   hbo.azimuth_steps = c.solution.azimuth_steps;
   hbo.harmonics = c.solution.harmonics;
@@ -106,14 +118,16 @@ MeanLoads RotorSolver::compute_mean_loads() const {
   L.CQ = -k * M.z();
   L.CMx_aero = k * Ma.x();
   L.CMy_aero = k * Ma.y();
-  const auto& b = hb_->coefficients();
+  // Flap harmonics of beta = c . q (the rigid blade's flap degree of freedom, or the elastic
+  // blade's tip deflection over its arm).
+  const Eigen::VectorXcd b = hb_->coefficients().transpose() * blade_->flap_combination();
   const double offset =
       (model_->hub_type == io::HubType::gimballed || model_->hub_type == io::HubType::teetering)
           ? model_->precone
           : 0.0;
-  L.beta0 = b(0, 0).real() + offset;
-  L.beta1c = 2.0 * b(0, 1).real();
-  L.beta1s = -2.0 * b(0, 1).imag();
+  L.beta0 = b(0).real() + offset;
+  L.beta1c = 2.0 * b(1).real();
+  L.beta1s = -2.0 * b(1).imag();
   return L;
 }
 

@@ -103,7 +103,7 @@ class RotorSolver {
 
   io::Case case_;
   std::unique_ptr<rotor::RotorModel> model_;
-  std::unique_ptr<rotor::RigidBladeComponent> blade_;
+  std::unique_ptr<rotor::BladeComponent> blade_;  // rigid, or elastic with a structure table
   std::unique_ptr<HarmonicBalance> hb_;
   inflow::MomentumParameters momentum_;
   inflow::LinearInflowParameters linear_;

@@ -192,9 +192,10 @@ std::vector<double> RotorSolver::flap_angles() const {
           : 0.0;
   Eigen::VectorXd q(n), qd(n), qdd(n);
   std::vector<double> beta(J);
+  const Eigen::VectorXd c = blade_->flap_combination();
   for (int j = 0; j < J; ++j) {
     hb_->evaluate(hb_->azimuth(j), q, qd, qdd);
-    beta[j] = q[0] + offset;
+    beta[j] = c.dot(q) + offset;
   }
   return beta;
 }

@@ -51,7 +51,10 @@ BendingModeOptions bending_options(const io::Case& c, double collective) {
   o.basis_functions = c.rotor.blade.modes.basis_functions;
   switch (h.type) {
     case io::HubType::articulated:
+      // Hinged in flap; in lag only with the lag degree of freedom (rotor.hub.lag), as the
+      // rigid blade: without it the blade is held in lag at the lag-hinge offset.
       o.root = RootRestraint::hinged;
+      if (!h.lag) o.lag_root = RootRestraint::cantilever;
       o.flap_offset = h.flap_hinge_over_R * R;
       o.lag_offset = h.lag_hinge_over_R * R;
       o.flap_spring = h.flap_spring;

@@ -121,16 +121,18 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
     require(std::isfinite(k) && k >= 0, key, k, "a hinge spring >= 0 N m/rad");
   require(std::isfinite(o.collective), "collective", o.collective, "a finite pitch angle (rad)");
 
-  const bool hinged = o.root == RootRestraint::hinged;
+  const bool hinged_dir[2] = {o.root == RootRestraint::hinged,
+                              (o.lag_root ? *o.lag_root : o.root) == RootRestraint::hinged};
+  const bool hinged = hinged_dir[0] || hinged_dir[1];
   const Basis basis[2] = {
-      {o.flap_offset, R - o.flap_offset, hinged, o.basis_functions, o.flap_spring > 0},
-      {o.lag_offset, R - o.lag_offset, hinged, o.basis_functions, o.lag_spring > 0}};
+      {o.flap_offset, R - o.flap_offset, hinged_dir[0], o.basis_functions, o.flap_spring > 0},
+      {o.lag_offset, R - o.lag_offset, hinged_dir[1], o.basis_functions, o.lag_spring > 0}};
   const int Nw = basis[0].count(), N = Nw + basis[1].count();
   // Moment functions of each direction: the curvatures of its functions but the rigid rotation.
   const double spring[2] = {o.flap_spring, o.lag_spring};
-  const int rigid = hinged ? 1 : 0;
+  const int rigid[2] = {hinged_dir[0] ? 1 : 0, hinged_dir[1] ? 1 : 0};
   const int n_dir[2] = {basis[0].count(), basis[1].count()};
-  const int n_moment[2] = {n_dir[0] - rigid, n_dir[1] - rigid};
+  const int n_moment[2] = {n_dir[0] - rigid[0], n_dir[1] - rigid[1]};
   const int Ne = n_moment[0] + n_moment[1];
   auto dir = [Nw](int u) { return u < Nw ? 0 : 1; };
   auto fn = [Nw](int u) { return u < Nw ? u : u - Nw; };
@@ -159,7 +161,7 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
         f1[d][j] = v[1];
         f2[d][j] = v[2];
       }
-      g[d].tail(n_dir[d] - rigid) = f2[d].tail(n_dir[d] - rigid);
+      g[d] = f2[d].tail(n_moment[d]);
     }
     // Stiffness dyadic in (w, v), rotated by the pitch; its inverse (the compliance) enters A.
     const double th = o.collective + q.s.twist, c = std::cos(th), s = std::sin(th);
@@ -193,6 +195,7 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
   if (hinged) {
     // M(e) = K_s eta'(e) in the boundary term f_k'(e) M(e) of the integration by parts.
     for (int d = 0; d < 2; ++d) {
+      if (!hinged_dir[d]) continue;
       Eigen::VectorXd root(n_dir[d]);
       for (int j = 0; j < n_dir[d]; ++j) root[j] = basis[d].eval(j, basis[d].e)[1];
       D.block(c_off[d], c_off[d], n_dir[d], n_dir[d]).noalias() +=

@@ -17,6 +17,7 @@
 // (control-system stiffness), tip Q = 0; the same modified Galerkin with the fixed-free
 // functions sin((2n - 1) pi x / 2) (plus the rigid pitch mode with a control spring).
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "core/structure/blade_properties.hpp"
@@ -26,7 +27,9 @@ namespace rotorcraft::structure {
 enum class RootRestraint { cantilever, hinged };
 
 struct BendingModeOptions {
-  RootRestraint root = RootRestraint::cantilever;
+  RootRestraint root = RootRestraint::cantilever;  // flap (and lag, unless lag_root is given)
+  std::optional<RootRestraint> lag_root;           // a different lag root, e.g. a flap hinge
+                                                   // with a stiff lag root
   double flap_offset = 0.0;   // m from the rotation axis: where the flap root condition applies
   double lag_offset = 0.0;    // m: the same for lag
   double flap_spring = 0.0;   // N m / rad, hinge spring (hinged root)

@@ -28,36 +28,15 @@ io::Case uniform_mass_case(double mu) {
   return c;
 }
 
-structure::BendingModes modes_at_points(const rotor::RotorModel& m, structure::RootRestraint root,
-                                        double EI_flap, double collective) {
-  const auto blade = structure::uniform_blade(m.radius, 0.5, EI_flap, 1e3 * EI_flap, 1.0, 1.0);
+structure::BladeStructure uniform_structure(const rotor::RotorModel& m, double EI_flap) {
+  return structure::uniform_blade(m.radius, 0.5, EI_flap, 1e3 * EI_flap, 1.0, 1.0);
+}
+
+structure::BendingModeOptions options(structure::RootRestraint root, double collective) {
   structure::BendingModeOptions o;
   o.root = root;
   o.collective = collective;
-  for (const auto& p : m.points) o.shape_radii.push_back(p.r * m.radius);
-  return structure::bending_modes(blade, m.omega, o);
-}
-
-// Keeps the listed modes.
-rotor::ModalBlade keep(const rotor::ModalBlade& b, std::vector<int> modes) {
-  rotor::ModalBlade out;
-  const int n = static_cast<int>(modes.size());
-  out.nu2.resize(n);
-  out.mass.resize(n);
-  out.root_slope.resize(n);
-  out.w.resize(b.w.rows(), n);
-  out.w_slope.resize(b.w.rows(), n);
-  out.v.resize(b.w.rows(), n);
-  for (int j = 0; j < n; ++j) {
-    const int k = modes[j];
-    out.nu2[j] = b.nu2[k];
-    out.mass[j] = b.mass[k];
-    out.root_slope[j] = b.root_slope[k];
-    out.w.col(j) = b.w.col(k);
-    out.w_slope.col(j) = b.w_slope.col(k);
-    out.v.col(j) = b.v.col(k);
-  }
-  return out;
+  return o;
 }
 
 solvers::HarmonicBalanceOptions tight(int J) {
@@ -75,13 +54,15 @@ TEST(ElasticBlade, RigidFlapModeReproducesTheRigidBlade) {
   // periodic solutions agree to the round-off of the two quadratures of the same inertia.
   const io::Case c = uniform_mass_case(0.3);
   const rotor::RotorModel m = rotor::build_rotor_model(c);
-  const auto modes = modes_at_points(m, structure::RootRestraint::hinged, 50.0, 0.0);
+  const auto blade = uniform_structure(m, 50.0);
+  const auto o = options(structure::RootRestraint::hinged, 0.0);
+  const auto modes = structure::bending_modes(blade, m.omega, o);
   int flap = -1;
   for (int k = 0; k < modes.omega.size(); ++k)
     if (std::abs(modes.per_rev[k] - 1.0) < 1e-9 && std::abs(modes.flap(modes.r.size() - 1, k)) > 0.5)
       flap = k;
   ASSERT_GE(flap, 0);
-  const rotor::ModalBlade one = keep(rotor::modal_blade(m, modes, m.omega), {flap});
+  const rotor::ModalBlade one = rotor::modal_blade(m, blade, o, 0, {flap});
   EXPECT_NEAR(one.mass[0], m.flap.inertia, 1e-12 * m.flap.inertia);
   EXPECT_NEAR(one.nu2[0], 1.0, 1e-12);
 
@@ -113,8 +94,8 @@ TEST(ElasticBlade, HoverResponseIsTheStaticModalDeflection) {
   io::Case c = uniform_mass_case(0.0);
   c.rotor.blade.root_cutout_over_R = 0.15;
   const rotor::RotorModel m = rotor::build_rotor_model(c);
-  const auto modes = modes_at_points(m, structure::RootRestraint::cantilever, 40.0, 10 * deg);
-  const rotor::ModalBlade three = keep(rotor::modal_blade(m, modes, m.omega), {0, 1, 2});
+  const rotor::ModalBlade three = rotor::modal_blade(
+      m, uniform_structure(m, 40.0), options(structure::RootRestraint::cantilever, 10 * deg), 3);
   rotor::ElasticBladeComponent elastic(m, three);
   rotor::InflowField in;
   in.lambda_i = 0.04;

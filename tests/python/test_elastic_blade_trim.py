@@ -1,0 +1,78 @@
+"""Elastic blade in the trim (issue 6, must-show 4, groundwork): a case with a structural
+section table (rotor.blade.structure) trims with the blade in its rotating flap-lag bending
+modes (core/rotor/elastic_blade.hpp) instead of the rigid flap degree of freedom.
+
+Asserted:
+- with one mode, the rigid flap rotation of a centrally hinged blade, the trimmed elastic
+  solution is the rigid blade's: controls and flapping within 1e-4 deg, power and thrust within
+  1e-5 relative, hub in-plane forces within 1 % (measured: 2e-5 deg, 3e-6, 0.5 % of C_Y: the
+  root loads of the elastic blade use the deflected-blade kinematics to second order, the rigid
+  blade's are exact);
+- with three elastic modes on a four-bladed hingeless rotor the hub loads contain only the
+  multiples of 4/rev (the blades' 1, 2, 3 /rev cancel in the sum; measured below 1e-17 of the
+  mean thrust), and the elastic 4/rev vertical force is present;
+- the hingeless blade cones less than the articulated one (its first flap mode is stiffer:
+  1.5 / rev).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import rotorcraft as rc
+
+
+def case(elastic: bool, modes: int = 1, hub: str = "articulated", EI: float = 200.0) -> dict:
+    """The model rotor with its inertia from a mass per length (0.176 kg/m, Lock number 5.8), so
+    that the rigid and elastic blades carry the same mass; EI_lag = 100 EI_flap."""
+    c = rc.examples.load("model_rotor")
+    c["rotor"]["blade"].pop("lock_number")
+    c["rotor"]["blade"]["mass_per_length"] = 0.176
+    c["rotor"]["hub"] = {"type": hub, "flap_hinge_over_R": 0.0}
+    if elastic:
+        c["rotor"]["blade"]["structure"] = {
+            "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [EI, EI],
+            "EI_lag": [100 * EI, 100 * EI], "GJ": [50.0, 50.0]}
+        c["rotor"]["blade"]["modes"] = {"bending": modes, "torsion": 0}
+    return c
+
+
+@pytest.fixture(scope="module")
+def rigid():
+    s = rc.trim(case(False))
+    assert s.converged
+    return s
+
+
+def test_one_rigid_flap_mode_is_the_rigid_blade(rigid):
+    m = rc.modes(case(True, 1))
+    assert m.kind == ("flap",) and m.frequencies_per_rev[0] == pytest.approx(1.0, abs=1e-9)
+    s = rc.trim(case(True, 1))
+    assert s.converged, s.info.message
+    a, b = rigid.summary(), s.summary()
+    for key in ("collective_deg", "cyclic_sin_deg", "beta0_deg", "beta1s_deg", "beta1c_deg"):
+        assert b[key] == pytest.approx(a[key], abs=1e-4), key
+    for key in ("CP_over_sigma", "CT_over_sigma"):
+        assert b[key] == pytest.approx(a[key], rel=1e-5), key
+    assert b["CH"] == pytest.approx(a["CH"], rel=0.01)
+    assert b["CY"] == pytest.approx(a["CY"], rel=0.01)
+
+
+def test_hub_loads_carry_only_multiples_of_the_blade_number():
+    s = rc.trim(case(True, 3, hub="hingeless"))
+    assert s.converged, s.info.message
+    h = s.hub.history
+    spectrum = np.abs(np.fft.rfft(h, axis=0)) / h.shape[0]
+    mean_thrust = spectrum[0, 2]
+    for n in range(1, spectrum.shape[0]):
+        if n % 4:
+            assert np.all(spectrum[n] < 1e-12 * mean_thrust), n
+    assert spectrum[4, 2] > 1e-6 * mean_thrust  # the 4/rev vertical force of the elastic blades
+    np.testing.assert_array_equal(s.hub.harmonic_numbers[:3], [0, 4, 8])
+
+
+def test_hingeless_blade_cones_less(rigid):
+    s = rc.trim(case(True, 3, hub="hingeless"))
+    assert s.converged
+    assert 0.3 * rigid.summary()["beta0_deg"] < s.summary()["beta0_deg"] < rigid.summary()["beta0_deg"]
+    assert rc.modes(case(True, 3, hub="hingeless")).frequencies_per_rev[0] == pytest.approx(1.5, abs=0.01)
