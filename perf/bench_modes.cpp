@@ -6,13 +6,21 @@
 //                                -10 deg twist, n functions per direction: time per calculation
 //   BM_TorsionModes/functions:n  nonrotating torsion modes of the same blade
 //   BM_FanPlot                   the bending modes at 13 rotor speeds (a fan plot)
+//   BM_ElasticTrim/modes:n       one trimmed solution of the model rotor with an elastic blade in
+//                                n bending modes (hingeless, mu = 0.15, C_T/sigma = 0.08,
+//                                beta_1c = 0; 36 azimuth steps, 10 harmonics), the modes
+//                                included (target: under 100 ms on one core)
 // Run with perf/run_benchmarks.sh modes.
 #include <benchmark/benchmark.h>
 
+#include "core/common/parallel.hpp"
+#include "core/solvers/trim.hpp"
 #include "core/structure/modes.hpp"
+#include "tests/cpp/support/cases.hpp"
 
 namespace rotorcraft::structure {
 namespace {
+using namespace rotorcraft;
 
 BladeStructure stepped_blade() {
   // R = 5 m; 0 - 0.5 m: 10 x EI, 3 x mass; 4.5 - 5 m: 4 x mass; EI step at 3 m.
@@ -55,6 +63,37 @@ void BM_FanPlot(benchmark::State& state) {
     for (int s = 0; s <= 12; ++s) benchmark::DoNotOptimize(bending_modes(b, 44.5 * s / 10, o).omega);
 }
 BENCHMARK(BM_FanPlot)->Unit(benchmark::kMillisecond);
+
+void BM_ElasticTrim(benchmark::State& state) {
+  set_thread_count(1);
+  io::Case c = testing::model_rotor(0.15);
+  c.rotor.hub.type = io::HubType::hingeless;
+  c.rotor.blade.lock_number = io::unset;
+  c.rotor.blade.mass_per_length = io::RadialTable::constant(0.176);
+  auto& t = c.rotor.blade.structure;
+  t.r_over_R = {0.0, 1.0};
+  t.mass_per_length = {0.176, 0.176};
+  t.EI_flap = {200.0, 200.0};
+  t.EI_lag = {2e4, 2e4};
+  t.GJ = {50.0, 50.0};
+  c.solution.azimuth_steps = 36;  // the issue: 10 harmonics
+  c.solution.harmonics = 10;
+  c.rotor.blade.modes.bending = static_cast<int>(state.range(0));
+  c.rotor.blade.modes.torsion = 0;
+  int iterations = 0;
+  for (auto _ : state) {
+    const auto s = solvers::solve_rotor(c, true);
+    if (s.trim.status != SolverStatus::converged) {
+      state.SkipWithError("elastic trim did not converge");
+      break;
+    }
+    iterations = s.trim.iterations;
+    benchmark::DoNotOptimize(s.CP);
+  }
+  set_thread_count(0);
+  state.counters["trim_iterations"] = iterations;
+}
+BENCHMARK(BM_ElasticTrim)->ArgName("modes")->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rotorcraft::structure
