@@ -197,8 +197,10 @@ void ElasticBladeComponent::foreshortening(const Eigen::VectorXd& q, const Eigen
   }
 }
 
-RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
-                                            const std::vector<aero::SectionLoads>& loads) const {
+template <class Visit>
+void ElasticBladeComponent::for_each_force(const BladeMotion& m,
+                                           const std::vector<aero::SectionLoads>& loads,
+                                           Visit&& visit) const {
   const Eigen::Index G = modes_.grid_r.size();
   Eigen::VectorXd shortening(G), rate(G), acceleration(G);
   foreshortening(m.q, m.q_dot, shortening, rate, &m.q_ddot, &acceleration);
@@ -209,8 +211,6 @@ RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
     const double f = x - static_cast<double>(j);
     return (1 - f) * shortening[j] + f * shortening[j + 1];
   };
-  Eigen::Vector3d force(modes_.inboard_centrifugal, 0.0, 0.0);
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();
   for (Eigen::Index i = 0; i < G; ++i) {
     const double w = modes_.grid_w.row(i).dot(m.q), v = modes_.grid_v.row(i).dot(m.q);
     const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
@@ -222,8 +222,7 @@ RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
     // 2 s' (the rigid blade's 2 beta beta').
     const Eigen::Vector3d f = mass * Eigen::Vector3d(x + 2.0 * v_dot + acceleration[i],
                                                      v - v_ddot + 2.0 * rate[i], -w_ddot);
-    force += f;
-    moment += Eigen::Vector3d(x, v, w).cross(f);
+    visit(modes_.grid_r[i], Eigen::Vector3d(x, v, w), f, false);
   }
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
@@ -234,11 +233,21 @@ RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
     const Eigen::Vector3d n = Eigen::Vector3d(-ws, 0.0, 1.0).normalized();
     const Eigen::Vector3d t = Eigen::Vector3d(-vs, 1.0, 0.0).normalized();
     const Eigen::Vector3d fa = p.weight * (s.fz * n - s.fx * t + s.fr * u);
-    const Eigen::Vector3d pos(p.r - shortened(p.r), modes_.v.row(row).dot(m.q),
-                              modes_.w.row(row).dot(m.q));
-    force += fa;
-    aero_moment += pos.cross(fa);
+    visit(p.r, Eigen::Vector3d(p.r - shortened(p.r), modes_.v.row(row).dot(m.q),
+                               modes_.w.row(row).dot(m.q)),
+          fa, true);
   }
+}
+
+RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
+                                            const std::vector<aero::SectionLoads>& loads) const {
+  Eigen::Vector3d force(modes_.inboard_centrifugal, 0.0, 0.0);
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();
+  for_each_force(m, loads, [&](double, const Eigen::Vector3d& pos, const Eigen::Vector3d& f,
+                               bool aero) {
+    force += f;
+    (aero ? aero_moment : moment) += pos.cross(f);
+  });
   moment += aero_moment;
   const double c = std::cos(psi), sn = std::sin(psi);
   Eigen::Matrix3d Rot;
@@ -247,6 +256,35 @@ RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
   out.force = Rot * force;
   out.moment = Rot * moment;
   out.aero_moment = Rot * aero_moment;
+  return out;
+}
+
+ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
+    double r, const BladeMotion& m, const std::vector<aero::SectionLoads>& loads) const {
+  require(r >= modes_.grid_r[0] - 1e-12 && r <= 1.0, "station r/R", r,
+          "between the root offset and the tip");
+  // The deflected station: interpolated on the grid.
+  Eigen::Vector3d station = Eigen::Vector3d::Zero();
+  double best = INFINITY;
+  for_each_force(m, loads, [&](double ri, const Eigen::Vector3d& pos, const Eigen::Vector3d&,
+                               bool aero) {
+    if (!aero && std::abs(ri - r) < best) {
+      best = std::abs(ri - r);
+      station = pos;
+    }
+  });
+  StationLoads out;
+  for_each_force(m, loads, [&](double ri, const Eigen::Vector3d& pos, const Eigen::Vector3d& f,
+                               bool) {
+    if (ri < r) return;
+    // The grid point at the station itself carries half its trapezoidal weight outboard.
+    const double share = std::abs(ri - r) < 1e-12 ? 0.5 : 1.0;
+    const Eigen::Vector3d arm = pos - station, g = share * f;
+    out.force += g;
+    out.flap_moment += arm.x() * g.z() - arm.z() * g.x();
+    out.lag_moment += arm.x() * g.y() - arm.y() * g.x();
+    out.torsion_moment += arm.y() * g.z() - arm.z() * g.y();
+  });
   return out;
 }
 

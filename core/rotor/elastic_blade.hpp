@@ -80,12 +80,30 @@ class ElasticBladeComponent : public BladeComponent {
                        const std::vector<aero::SectionLoads>& loads) const override;
   Eigen::VectorXd flap_combination() const override;
 
+  // Loads at the blade section at r / R (>= the root offset) by force integration: the
+  // aerodynamic and inertial forces outboard of it (the same forces as root_loads), rotating
+  // frame. force: (radial, toward the rotation, up) that the outboard part exerts on the inboard;
+  // moments about the deflected section: flap (tip-up bending positive, = EI w'' for a pure flap
+  // deflection), lag (lead bending positive, = EI v''), and the torsion about the span (nose-up
+  // positive).
+  struct StationLoads {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    double flap_moment = 0, lag_moment = 0, torsion_moment = 0;
+  };
+  StationLoads station_loads(double r, const BladeMotion& m,
+                             const std::vector<aero::SectionLoads>& loads) const;
+
   // Velocities at radial point i for modal amplitudes q and rates q_dot.
   SectionVelocity velocity(int i, double psi, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& q_dot) const;
   const ModalBlade& modes() const { return modes_; }
 
  private:
+  // Calls visit(r, position, force, aerodynamic) for every force on the blade: the inertial
+  // forces on the structural grid, then the aerodynamic forces at the model's points.
+  template <class Visit>
+  void for_each_force(const BladeMotion& m, const std::vector<aero::SectionLoads>& loads,
+                      Visit&& visit) const;
   // Radial shortening of the deflected blade on the grid and its rate (per unit psi).
   void foreshortening(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot, Eigen::VectorXd& s,
                       Eigen::VectorXd& s_dot, const Eigen::VectorXd* q_ddot = nullptr,

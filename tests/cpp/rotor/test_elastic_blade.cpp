@@ -116,3 +116,98 @@ TEST(ElasticBlade, HoverResponseIsTheStaticModalDeflection) {
 
 }  // namespace
 }  // namespace rotorcraft
+
+namespace rotorcraft {
+namespace {
+
+TEST(ElasticBlade, StationMomentsByForceIntegrationEqualTheCurvature) {
+  // Equilibrium check of the loads: in steady hover the bending moment at a station from the
+  // forces outboard of it (force integration, seed Part II section 2.2) must equal EI w'' of the
+  // deflected blade (the modal, or curvature, method) at that station: two independent routes to
+  // one moment. Asserted within 2.5 % of the root moment with 8 modes, and the tip free of load.
+  // Measured: the force integration is converged with 4 modes (to 1e-4); the curvature series
+  // converges slowly (0.2 % from 8 to 16 modes) and stays 1.8 % below it at the root (0.1-0.9 %
+  // of the root moment at r = 0.3, 0.6, 0.9). The tilt of the lift with the slope does not
+  // explain the gap; the remaining second-order kinematics of the force integration may: not
+  // yet resolved.
+  io::Case c = uniform_mass_case(0.0);
+  c.rotor.blade.root_cutout_over_R = 0.15;
+  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const double EI = 40.0;
+  const auto blade = uniform_structure(m, EI);
+  auto o = options(structure::RootRestraint::cantilever, 0.0);
+  const int n = 8;
+  const rotor::ModalBlade modes = rotor::modal_blade(m, blade, o, n);
+  rotor::ElasticBladeComponent elastic(m, modes);
+  rotor::InflowField in;
+  in.lambda_i = 0.04;
+  elastic.set_condition({}, {10 * deg, 0.0, 0.0}, in);
+  solvers::HarmonicBalance hb(elastic, tight(24));
+  ASSERT_EQ(hb.solve().status, SolverStatus::converged);
+  Eigen::VectorXd q(n), zero = Eigen::VectorXd::Zero(n), qd(n), qdd(n);
+  hb.evaluate(0.0, q, qd, qdd);
+  const auto motion = elastic.motion(q, zero, zero);
+  std::vector<aero::SectionLoads> sec(m.points.size());
+  elastic.sections(0.0, motion, sec);
+  const double unit = m.density * m.omega * m.omega * std::pow(m.radius, 5);  // moment unit
+  double root = 0;
+  for (double r : {0.0, 0.3, 0.6, 0.9}) {
+    o.shape_radii = {r * m.radius};
+    const auto shapes = structure::bending_modes(blade, m.omega, o);
+    double curvature = 0;  // w'' (1/m) of the deflection w = R sum q_k w_k
+    for (int k = 0; k < n; ++k) curvature += m.radius * q[k] * shapes.flap_curvature(0, k);
+    const double modal = EI * curvature / unit;
+    const double integrated = elastic.station_loads(r, motion, sec).flap_moment;
+    if (r == 0.0) root = integrated;
+    std::printf("r %.1f: flap moment by force integration %.6e, EI w'' %.6e\n", r, integrated,
+                modal);
+    EXPECT_NEAR(integrated, modal, 0.025 * std::abs(root)) << r;
+  }
+  EXPECT_GT(root, 0.0);  // lift bends the blade up
+  EXPECT_NEAR(elastic.station_loads(1.0, motion, sec).flap_moment, 0.0, 1e-3 * root);
+}
+
+TEST(ElasticBlade, ArticulatedBladeCarriesNoMomentAtItsHinge) {
+  // A hinged root (no spring) cannot carry a flap moment: by force integration the flap moment
+  // at the hinge must vanish at every azimuth in forward flight. The lowest-order terms cancel
+  // exactly (aerodynamic, inertial and centrifugal moments, measured to 5e-9 of them: the rigid
+  // mode's equation, the elastic modes orthogonal to it); what remains are the second-order
+  // kinematics the force integration keeps and the linear modal equations leave out (tilt of the
+  // lift with the slope, radial drag and shortening, O(w'^2)). Asserted below 1 % of the
+  // centrifugal moment about the hinge (measured 0.3 %).
+  const io::Case c = uniform_mass_case(0.3);
+  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const auto blade = uniform_structure(m, 50.0);
+  const int n = 6;
+  auto o = options(structure::RootRestraint::hinged, 0.0);
+  o.lag_root = structure::RootRestraint::cantilever;  // flap hinge only (no lag freedom)
+  const rotor::ModalBlade modes = rotor::modal_blade(m, blade, o, n);
+  rotor::ElasticBladeComponent elastic(m, modes);
+  rotor::FlightCondition f{0.3, 0.0, -0.3 * std::sin(4 * deg)};
+  rotor::InflowField in;
+  in.mu_z = f.mu_z;
+  in.lambda_i = 0.02;
+  elastic.set_condition(f, {10 * deg, 1 * deg, -5 * deg}, in);
+  solvers::HarmonicBalance hb(elastic, tight(36));
+  ASSERT_EQ(hb.solve().status, SolverStatus::converged);
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  std::vector<aero::SectionLoads> sec(m.points.size());
+  double hinge = 0, centrifugal = 0;
+  const auto& mb = elastic.modes();
+  for (int j = 0; j < 36; ++j) {
+    hb.evaluate(hb.azimuth(j), q, qd, qdd);
+    const auto motion = elastic.motion(q, qd, qdd);
+    elastic.sections(hb.azimuth(j), motion, sec);
+    hinge = std::max(hinge, std::abs(elastic.station_loads(0.0, motion, sec).flap_moment));
+    double c = 0;  // the centrifugal moment about the hinge, int m r w dr
+    for (Eigen::Index i = 0; i < mb.grid_r.size(); ++i)
+      c += mb.grid_weight[i] * mb.grid_mass[i] * mb.grid_r[i] * mb.grid_w.row(i).dot(q);
+    centrifugal = std::max(centrifugal, std::abs(c));
+  }
+  std::printf("hinge flap moment %.3e, centrifugal moment about the hinge %.3e\n", hinge,
+              centrifugal);
+  EXPECT_LT(hinge, 0.01 * centrifugal);
+}
+
+}  // namespace
+}  // namespace rotorcraft
