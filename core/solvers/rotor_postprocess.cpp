@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/rotor/elastic_blade.hpp"
 #include "core/solvers/rotor_solver.hpp"
 
 namespace rotorcraft::solvers {
@@ -50,8 +51,13 @@ RotorSolution RotorSolver::solution() const {
   for (int j = 0; j < J; ++j) s.psi[j] = hb_->azimuth(j);
 
   // Motion.
-  s.dof_names = {"flap"};
-  if (m.has_lag) s.dof_names.push_back("lag");
+  const auto* elastic = dynamic_cast<const rotor::ElasticBladeComponent*>(blade_.get());
+  if (elastic) {
+    for (int k = 0; k < n; ++k) s.dof_names.push_back("mode " + std::to_string(k + 1));
+  } else {
+    s.dof_names = {"flap"};
+    if (m.has_lag) s.dof_names.push_back("lag");
+  }
   s.dof_harmonics = hb_->coefficients();
   s.dof_history.resize(n, J);
   Eigen::VectorXd q(n), qd(n), qdd(n);
@@ -109,6 +115,36 @@ RotorSolution RotorSolver::solution() const {
   }
 
   if (wake_) fill_wake_solution(s.wake);
+
+  if (elastic) {
+    // Blade loads at ten stations from the root offset to 0.9 of the span, SI.
+    auto& b = s.blade_loads;
+    b.present = true;
+    const double e = elastic->modes().grid_r[0];
+    const int S = 10;
+    b.r.resize(S);
+    for (int k = 0; k < S; ++k) b.r[k] = e + (1.0 - e) * 0.1 * k;
+    for (auto* x : {&b.shear_radial, &b.shear_inplane, &b.shear_vertical, &b.flap_moment,
+                    &b.lag_moment, &b.torsion_moment})
+      x->resize(S, J);
+    const double force_unit = m.density * m.tip_speed * m.tip_speed * m.radius * m.radius;
+    const double moment_unit = force_unit * m.radius;
+    Eigen::VectorXd q(n), qd(n), qdd(n);
+    for (int j = 0; j < J; ++j) {
+      hb_->evaluate(s.psi[j], q, qd, qdd);
+      const auto motion = blade_->motion(q, qd, qdd);
+      blade_->sections(s.psi[j], motion, sec);
+      for (int k = 0; k < S; ++k) {
+        const auto l = elastic->station_loads(b.r[k], motion, sec);
+        b.shear_radial(k, j) = force_unit * l.force.x();
+        b.shear_inplane(k, j) = force_unit * l.force.y();
+        b.shear_vertical(k, j) = force_unit * l.force.z();
+        b.flap_moment(k, j) = moment_unit * l.flap_moment;
+        b.lag_moment(k, j) = moment_unit * l.lag_moment;
+        b.torsion_moment(k, j) = moment_unit * l.torsion_moment;
+      }
+    }
+  }
 
   // Hub reactions: sum over the N blades at psi_m = psi + 2 pi m / N, from the motion harmonics.
   s.hub.history.resize(J, 6);

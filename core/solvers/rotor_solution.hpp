@@ -31,6 +31,17 @@ struct HubLoads {
   Eigen::MatrixXd harmonics_sin;   // n_harm x 6
 };
 
+// Loads of the elastic blade (reference blade, rotating frame) by force integration at radial
+// stations, SI units: shears (N) radial, in plane toward the rotation, vertical; moments (N m)
+// flap (tip-up bending positive), lag (lead bending positive), torsion (nose-up positive).
+// Rows: stations r (r / R), columns: the J azimuths. Empty (present = false) for a rigid blade.
+struct BladeLoads {
+  bool present = false;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd shear_radial, shear_inplane, shear_vertical;
+  Eigen::MatrixXd flap_moment, lag_moment, torsion_moment;
+};
+
 struct Power {
   double total = 0, induced = 0, profile = 0, parasite = 0, climb = 0;  // C_P parts
 };
@@ -131,6 +142,7 @@ struct RotorSolution {
   Eigen::MatrixXd circulation;     // bound circulation 1/2 U c c_l / (Omega R^2) (section 2.4)
   // Performance
   HubLoads hub;
+  BladeLoads blade_loads;
   Power power;                     // C_P split
   double CP = 0;                   // = CQ
   double figure_of_merit = 0;      // CT^1.5 / (sqrt 2 CP)

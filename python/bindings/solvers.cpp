@@ -83,6 +83,15 @@ void bind_solvers(py::module_& m) {
       .def_readonly("circulation_iterations", &WakeSolution::circulation_iterations)
       .def_readonly("geometry_updates", &WakeSolution::geometry_updates)
       .def_readonly("unknowns", &WakeSolution::unknowns);
+  py::class_<BladeLoads>(m, "BladeLoads")
+      .def_readonly("present", &BladeLoads::present)
+      .def_readonly("r", &BladeLoads::r)
+      .def_readonly("shear_radial", &BladeLoads::shear_radial)
+      .def_readonly("shear_inplane", &BladeLoads::shear_inplane)
+      .def_readonly("shear_vertical", &BladeLoads::shear_vertical)
+      .def_readonly("flap_moment", &BladeLoads::flap_moment)
+      .def_readonly("lag_moment", &BladeLoads::lag_moment)
+      .def_readonly("torsion_moment", &BladeLoads::torsion_moment);
   py::class_<RotorSolution> s(m, "RotorSolution");
 #define RC_FIELD(name) s.def_readonly(#name, &RotorSolution::name)
   RC_FIELD(r); RC_FIELD(psi); RC_FIELD(blades); RC_FIELD(sigma); RC_FIELD(lock_number);
@@ -93,7 +102,7 @@ void bind_solvers(py::module_& m) {
   RC_FIELD(kappa_x); RC_FIELD(kappa_y); RC_FIELD(inflow_induced); RC_FIELD(inflow_total);
   RC_FIELD(alpha); RC_FIELD(mach); RC_FIELD(cl); RC_FIELD(cd); RC_FIELD(cm); RC_FIELD(lift);
   RC_FIELD(drag); RC_FIELD(moment); RC_FIELD(fz); RC_FIELD(fx); RC_FIELD(fr); RC_FIELD(u_T);
-  RC_FIELD(u_P); RC_FIELD(u_R); RC_FIELD(circulation); RC_FIELD(hub); RC_FIELD(power); RC_FIELD(CP);
+  RC_FIELD(u_P); RC_FIELD(u_R); RC_FIELD(circulation); RC_FIELD(hub); RC_FIELD(blade_loads); RC_FIELD(power); RC_FIELD(CP);
   RC_FIELD(figure_of_merit); RC_FIELD(CX); RC_FIELD(wake); RC_FIELD(info);
   RC_FIELD(trim);
 #undef RC_FIELD

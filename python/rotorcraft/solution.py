@@ -135,6 +135,41 @@ def _passages(rows: np.ndarray, psi_deg: np.ndarray) -> np.ndarray:
     return out
 
 
+BLADE_LOAD_NAMES = ("shear_radial", "shear_inplane", "shear_vertical", "flap_moment",
+                    "lag_moment", "torsion_moment")
+
+
+@dataclass(frozen=True)
+class BladeLoads:
+    """Loads of the elastic blade by force integration (reference blade, rotating frame), SI:
+    shears in N (radial, in plane toward the rotation, vertical) and moments in N m (flap:
+    tip-up bending positive; lag: lead bending positive; torsion: nose-up positive), each
+    (len(r_over_R), len(psi_deg)). Present only when the case has rotor.blade.structure."""
+
+    r_over_R: np.ndarray
+    psi_deg: np.ndarray
+    shear_radial: np.ndarray
+    shear_inplane: np.ndarray
+    shear_vertical: np.ndarray
+    flap_moment: np.ndarray
+    lag_moment: np.ndarray
+    torsion_moment: np.ndarray
+
+    def _load(self, name: str) -> np.ndarray:
+        if name not in BLADE_LOAD_NAMES:
+            raise ValueError(f"name: got {name!r}; expected one of {', '.join(BLADE_LOAD_NAMES)}")
+        return getattr(self, name)
+
+    def mean(self, name: str) -> np.ndarray:
+        """Mean over the revolution at each station."""
+        return self._load(name).mean(axis=1)
+
+    def oscillatory(self, name: str) -> np.ndarray:
+        """Half peak-to-peak over the revolution at each station (the oscillatory load)."""
+        x = self._load(name)
+        return 0.5 * (x.max(axis=1) - x.min(axis=1))
+
+
 @dataclass(frozen=True)
 class Wake:
     """The vortex wake of a prescribed-wake solution (``inflow.model: prescribed_wake``).
@@ -440,6 +475,15 @@ class Solution:
             history=np.degrees(_array(s.dof_history)),
             harmonics=_array(s.dof_harmonics, complex) * (180.0 / math.pi),
         )
+
+    @property
+    def blade_loads(self) -> BladeLoads | None:
+        """Elastic-blade loads at radial stations over azimuth (None for a rigid blade)."""
+        b = self.core.blade_loads
+        if not b.present:
+            return None
+        return BladeLoads(r_over_R=_array(b.r), psi_deg=_psi_deg(self.core),
+                          **{k: _array(getattr(b, k)) for k in BLADE_LOAD_NAMES})
 
     @property
     def hub(self) -> Hub:

@@ -17,6 +17,8 @@ Asserted:
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import rotorcraft as rc
@@ -76,3 +78,24 @@ def test_hingeless_blade_cones_less(rigid):
     assert s.converged
     assert 0.3 * rigid.summary()["beta0_deg"] < s.summary()["beta0_deg"] < rigid.summary()["beta0_deg"]
     assert rc.modes(case(True, 3, hub="hingeless")).frequencies_per_rev[0] == pytest.approx(1.5, abs=0.01)
+
+
+def test_blade_loads_balance_the_thrust_and_vanish_at_the_tip():
+    # Force integration: the mean vertical shear at the root of each blade, times the number of
+    # blades, is the rotor thrust (the root shear is the hub reaction's vertical component; the
+    # rotating and shaft vertical axes coincide). 1e-9 relative: the same forces, summed.
+    c = case(True, 3, hub="hingeless")
+    s = rc.trim(c)
+    b = s.blade_loads
+    assert b is not None and b.flap_moment.shape == (10, len(s.motion.psi))
+    R, tip_speed = c["rotor"]["radius"], c["rotor"]["tip_speed"]
+    thrust = s.summary()["CT"] * 1.225 * math.pi * R**2 * tip_speed**2
+    assert 4 * b.mean("shear_vertical")[0] == pytest.approx(thrust, rel=1e-9)
+    # The loads fall to zero toward the tip; the hingeless root carries the largest moment.
+    assert np.argmax(np.abs(b.mean("flap_moment"))) == 0
+    assert abs(b.mean("flap_moment")[-1]) < 0.05 * abs(b.mean("flap_moment")[0])
+    assert np.all(b.oscillatory("flap_moment") >= 0)
+    assert b.oscillatory("flap_moment")[0] > 0.1 * b.mean("flap_moment")[0]  # forward flight
+    with pytest.raises(ValueError, match="expected one of"):
+        b.mean("lift")
+    assert rc.trim(case(False)).blade_loads is None
