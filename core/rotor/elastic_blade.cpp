@@ -73,6 +73,8 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
     b.inboard_centrifugal +=
         (lo / R) / n_in * r * structure::section_at(blade.sections, r * R).mass / rho_R2;
   }
+  if (model.hub_type == io::HubType::gimballed || model.hub_type == io::HubType::teetering)
+    add_hub_rotation(b, model);
   return b;
 }
 
@@ -85,8 +87,13 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   section_options_.linear_lift_slope = model.linear_lift_slope;
   section_options_.linear_drag = model.linear_drag;
   const int n = dof_count();
-  M_ = Eigen::MatrixXd::Identity(n, n);
-  K_ = modes_.nu2.asDiagonal();
+  if (modes_.mass_matrix.size() == 0) {
+    M_ = modes_.mass.asDiagonal();
+    K_ = modes_.nu2.cwiseProduct(modes_.mass).asDiagonal();
+  } else {
+    M_ = modes_.mass_matrix;
+    K_ = modes_.stiffness_matrix;
+  }
   // Damping estimate: the aerodynamic damping of linear lift, (1 / M_k) int 1/2 a c r w_k^2 dr
   // (the rigid blade's gamma / 8 for the rigid flap mode), and profile-drag damping of the lag
   // part with c_d ~ 0.01.
@@ -103,8 +110,59 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
       if (p.lifting) c += p.weight * 0.5 * model.lock_lift_slope * p.chord * p.r * w * w;
       c += p.weight * 0.01 * p.chord * p.r * v * v;
     }
-    C_(k, k) = c / modes_.mass[k];
+    C_(k, k) = c;
   }
+}
+
+bool ElasticBladeComponent::harmonic_allowed(int dof, int n) const {
+  return dof == modes_.hub_dof ? model_.flap_harmonic_allowed(n) : true;
+}
+
+void add_hub_rotation(ModalBlade& b, const RotorModel& model) {
+  const Eigen::Index P = b.w.rows(), G = b.grid_r.size(), n = b.nu2.size();
+  auto prepend = [](Eigen::MatrixXd& x, const Eigen::VectorXd& column) {
+    Eigen::MatrixXd y(x.rows(), x.cols() + 1);
+    y.col(0) = column;
+    y.rightCols(x.cols()) = x;
+    x = y;
+  };
+  auto prepend_value = [](Eigen::VectorXd& x, double v) {
+    Eigen::VectorXd y(x.size() + 1);
+    y[0] = v;
+    y.tail(x.size()) = x;
+    x = y;
+  };
+  Eigen::VectorXd r_points(P);
+  for (Eigen::Index i = 0; i < P; ++i) r_points[i] = model.points[static_cast<std::size_t>(i)].r;
+  // Mass and stiffness of the cantilevered modes, then the hub rotation's rows and columns.
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1), K = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  M.bottomRightCorner(n, n) = b.mass.asDiagonal();
+  K.bottomRightCorner(n, n) = b.nu2.cwiseProduct(b.mass).asDiagonal();
+  double I = 0;
+  for (Eigen::Index i = 0; i < G; ++i) {
+    const double dm = b.grid_weight[i] * b.grid_mass[i];
+    I += dm * b.grid_r[i] * b.grid_r[i];
+    for (Eigen::Index k = 0; k < n; ++k) M(0, k + 1) += dm * b.grid_r[i] * b.grid_w(i, k);
+  }
+  M(0, 0) = I;
+  M.col(0).tail(n) = M.row(0).tail(n).transpose();
+  K.row(0) = M.row(0);  // centrifugal: K_hh = int m r^2, K_hk = int m r w_k
+  K.col(0) = M.col(0);
+  prepend(b.w, r_points);
+  prepend(b.w_slope, Eigen::VectorXd::Ones(P));
+  prepend(b.v, Eigen::VectorXd::Zero(P));
+  prepend(b.v_slope, Eigen::VectorXd::Zero(P));
+  prepend(b.grid_w, b.grid_r);
+  prepend(b.grid_w_slope, Eigen::VectorXd::Ones(G));
+  prepend(b.grid_v, Eigen::VectorXd::Zero(G));
+  prepend(b.grid_v_slope, Eigen::VectorXd::Zero(G));
+  prepend_value(b.nu2, 1.0);
+  prepend_value(b.mass, I);
+  prepend_value(b.root_slope, 1.0);
+  prepend_value(b.flap_tip, 1.0);
+  b.hub_dof = 0;
+  b.mass_matrix = M;
+  b.stiffness_matrix = K;
 }
 
 void ElasticBladeComponent::set_condition(const FlightCondition& flight,
@@ -310,7 +368,6 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
       g.noalias() += (2.0 * modes_.grid_weight[i] * modes_.grid_mass[i] * shortening_rate_[i]) *
                      modes_.grid_v.row(i).transpose();
   }
-  g = g.cwiseQuotient(modes_.mass);
 }
 
 }  // namespace rotorcraft::rotor

@@ -3,7 +3,7 @@
 // (seed Part I sections 2.2 and 2.3; issue 6 groundwork: bending only, no torsion, pitch or
 // hub degrees of freedom yet). Degrees of freedom: the modal amplitudes q_k (tip deflection / R
 // of mode k). With the rotating modes the structural and centrifugal terms are diagonal:
-//     q_k'' + nu_k^2 q_k = (1 / M_k) int (w_k F_z - v_k F_x + 2 m s' v_k) dr   (d/dpsi, seed units)
+//     M_k (q_k'' + nu_k^2 q_k) = int (w_k F_z - v_k F_x + 2 m s' v_k) dr   (d/dpsi, seed units)
 // nu_k = omega_k / Omega, M_k = int m (w_k^2 + v_k^2) dr / (rho R^3) (the generalised mass in
 // the rigid blade's inertia unit rho R^5 / R^2), w_k, v_k the mode's flap (up) and lag (lead)
 // deflections per unit q_k, F_z the section lift-direction force and F_x the drag-direction one
@@ -38,7 +38,17 @@ struct ModalBlade {
   Eigen::VectorXd grid_r, grid_weight, grid_mass;
   Eigen::MatrixXd grid_w, grid_v, grid_w_slope, grid_v_slope;  // slopes d / d(r / R)
   double inboard_centrifugal = 0;
+  // Gimballed and teetering hubs: degree of freedom hub_dof (0) is the rigid rotation of the
+  // blade with the hub, w = r, carrying only the harmonics the hub can (pN +- 1, or odd); it is
+  // not orthogonal to the cantilevered modes, so the mass and stiffness are full matrices:
+  // M_hh = int m r^2, M_hk = int m r w_k, K_hh = M_hh (centrifugal, 1 / rev), K_hk = M_hk (from
+  // int T w_k' dr by parts), K_kk = nu_k^2 M_k. Empty: diagonal from nu2 and mass.
+  int hub_dof = -1;
+  Eigen::MatrixXd mass_matrix, stiffness_matrix;
 };
+
+// Adds the hub rotation of a gimballed or teetering hub to cantilevered modes (see ModalBlade).
+void add_hub_rotation(ModalBlade& b, const RotorModel& model);
 
 // The first `count` modes (or the listed ones, `keep`) of the blade at rotor speed Omega (the
 // model's if NaN) and the options' collective, root restraint and offsets, at the model's
@@ -63,6 +73,7 @@ class ElasticBladeComponent : public BladeComponent {
   const Eigen::MatrixXd& damping_estimate() const override { return C_; }
   void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                Eigen::VectorXd& g) const override;
+  bool harmonic_allowed(int dof, int n) const override;
 
   BladeMotion motion(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                      const Eigen::VectorXd& q_ddot) const override;

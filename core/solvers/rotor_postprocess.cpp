@@ -53,7 +53,10 @@ RotorSolution RotorSolver::solution() const {
   // Motion.
   const auto* elastic = dynamic_cast<const rotor::ElasticBladeComponent*>(blade_.get());
   if (elastic) {
-    for (int k = 0; k < n; ++k) s.dof_names.push_back("mode " + std::to_string(k + 1));
+    const int hub = elastic->modes().hub_dof;
+    for (int k = 0; k < n; ++k)
+      s.dof_names.push_back(k == hub ? (m.hub_type == io::HubType::teetering ? "teeter" : "gimbal")
+                                     : "mode " + std::to_string(k + 1 - (hub >= 0 ? 1 : 0)));
   } else {
     s.dof_names = {"flap"};
     if (m.has_lag) s.dof_names.push_back("lag");

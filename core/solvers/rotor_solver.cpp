@@ -1,5 +1,6 @@
 #include "core/solvers/rotor_solver.hpp"
 
+#include "core/common/error.hpp"
 #include "core/rotor/elastic_blade.hpp"
 #include "core/structure/case_modes.hpp"
 
@@ -18,6 +19,9 @@ RotorSolver::RotorSolver(const io::Case& c) : case_(c) {
   if (c.rotor.blade.structure.given()) {
     // Elastic blade: the rotating modes at the case's rotor speed and initial collective (the
     // seed computes them once, for the collective and twist given).
+    require(c.rotor.hub.precone_deg == 0.0, "rotor.hub.precone_deg", c.rotor.hub.precone_deg,
+            "0 with an elastic blade (rotor.blade.structure): precone is not in the elastic "
+            "blade's kinematics yet");
     const structure::BladeStructure b = structure::blade_structure(case_);
     const auto o = structure::bending_options(case_, case_.controls.collective_deg * deg);
     blade_ = std::make_unique<rotor::ElasticBladeComponent>(

@@ -99,3 +99,32 @@ def test_blade_loads_balance_the_thrust_and_vanish_at_the_tip():
     with pytest.raises(ValueError, match="expected one of"):
         b.mean("lift")
     assert rc.trim(case(False)).blade_loads is None
+
+
+@pytest.mark.parametrize("hub, blades, allowed", [
+    ("gimballed", 3, lambda n: n % 3 in (1, 2)),   # pN +- 1
+    ("teetering", 2, lambda n: n % 2 == 1),        # odd harmonics
+])
+def test_gimbal_and_teeter_with_elastic_blades(hub, blades, allowed):
+    # The hub rotation is its own degree of freedom (w = r, not orthogonal to the cantilevered
+    # modes: full mass and stiffness matrices), carrying only the harmonics the hub transmits;
+    # the cantilevered modes carry every harmonic, among them the coning the hub cannot.
+    c = case(True, 3, hub=hub, EI=2000.0)
+    c["rotor"]["blades"] = blades
+    c["rotor"]["blade"]["chord"] = 0.0582 * 4 / blades  # the same solidity
+    s = rc.trim(c)
+    assert s.converged, s.info.message
+    m = s.motion
+    assert m.dof_names[0] == ("gimbal" if hub == "gimballed" else "teeter")
+    hub_harmonics = np.abs(m.harmonics[0])
+    for n, h in enumerate(hub_harmonics):
+        if not allowed(n):
+            assert h == 0.0, n
+    assert hub_harmonics[1] > 1e-3  # the hub tilts at 1/rev (deg)
+    assert np.abs(m.harmonics[1, 0]) > 0  # the first cantilevered mode cones
+    sm = s.summary()
+    assert sm["beta0_deg"] > 0.1  # elastic coning, the rigid hub carries none
+    # Lateral tilt from the coning in forward flight (about -4/3 mu beta_0, the rigid-blade
+    # coupling): toward the advancing side, within a factor of two of the estimate.
+    estimate = -4.0 / 3.0 * 0.15 * sm["beta0_deg"]
+    assert 0.5 * estimate > sm["beta1s_deg"] > 2.0 * estimate

@@ -89,7 +89,7 @@ TEST(ElasticBlade, RigidFlapModeReproducesTheRigidBlade) {
 TEST(ElasticBlade, HoverResponseIsTheStaticModalDeflection) {
   // Hover with uniform inflow: the forcing does not depend on the motion once it is steady
   // (no in-plane wind, no pitch-flap coupling), so the periodic solution is constant and each
-  // mode deflects by its generalised force over its stiffness: q_k = g_k / nu_k^2. Cantilever,
+  // mode deflects by its generalised force over its stiffness: q_k = g_k / (nu_k^2 M_k). Cantilever,
   // three coupled modes at 10 deg collective (flap and lag both respond).
   io::Case c = uniform_mass_case(0.0);
   c.rotor.blade.root_cutout_over_R = 0.15;
@@ -105,7 +105,7 @@ TEST(ElasticBlade, HoverResponseIsTheStaticModalDeflection) {
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(3), g(3);
   elastic.forcing(0.0, zero, zero, g);
   for (int k = 0; k < 3; ++k) {
-    const double expected = g[k] / three.nu2[k];
+    const double expected = g[k] / (three.nu2[k] * three.mass[k]);
     EXPECT_NEAR(hb.coefficients()(k, 0).real(), expected, 1e-9 * std::abs(expected) + 1e-14) << k;
     for (int n = 1; n < hb.coefficients().cols(); ++n)
       EXPECT_LT(std::abs(hb.coefficients()(k, n)), 1e-12) << k << " " << n;
