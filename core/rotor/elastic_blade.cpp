@@ -114,6 +114,52 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   }
 }
 
+void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
+                 structure::TorsionModeOptions o, int count) {
+  if (count <= 0) return;
+  const double R = model.radius, Omega = model.omega;
+  o.shape_radii.clear();
+  for (const auto& p : model.points) o.shape_radii.push_back(p.r * R);
+  const structure::TorsionModes t = structure::torsion_modes(blade, o);
+  require(count <= t.omega.size(), "rotor.blade.modes.torsion", count,
+          "at most " + std::to_string(t.omega.size()) + " torsion modes");
+  const Eigen::Index n = b.nu2.size(), T = count;
+  auto widen = [T](Eigen::MatrixXd& x) {
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(x.rows(), x.cols() + T);
+    y.leftCols(x.cols()) = x;
+    x = y;
+  };
+  auto lengthen = [T](Eigen::VectorXd& x, const Eigen::VectorXd& tail) {
+    Eigen::VectorXd y(x.size() + T);
+    y.head(x.size()) = x;
+    y.tail(T) = tail;
+    x = y;
+  };
+  for (auto* x : {&b.w, &b.w_slope, &b.v, &b.v_slope, &b.grid_w, &b.grid_v, &b.grid_w_slope,
+                  &b.grid_v_slope})
+    widen(*x);
+  const Eigen::VectorXd nu2 = (t.omega.head(T) / Omega).array().square() + 1.0;
+  const Eigen::VectorXd inertia = t.generalized_inertia.head(T) / (model.density * std::pow(R, 4));
+  lengthen(b.root_slope, Eigen::VectorXd::Zero(T));
+  lengthen(b.flap_tip, Eigen::VectorXd::Zero(T));
+  if (b.mass_matrix.size() > 0) {
+    widen(b.mass_matrix);
+    widen(b.stiffness_matrix);
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + T, n + T), K = M;
+    M.topLeftCorner(n, n) = b.mass_matrix.leftCols(n);
+    K.topLeftCorner(n, n) = b.stiffness_matrix.leftCols(n);
+    M.bottomRightCorner(T, T) = inertia.asDiagonal();
+    K.bottomRightCorner(T, T) = nu2.cwiseProduct(inertia).asDiagonal();
+    b.mass_matrix = M;
+    b.stiffness_matrix = K;
+  }
+  lengthen(b.nu2, nu2);
+  lengthen(b.mass, inertia);
+  b.theta = Eigen::MatrixXd::Zero(b.w.rows(), n + T);
+  b.theta.rightCols(T) = t.theta.leftCols(T);
+  b.torsion_first = static_cast<int>(n);
+}
+
 bool ElasticBladeComponent::harmonic_allowed(int dof, int n) const {
   return dof == modes_.hub_dof ? model_.flap_harmonic_allowed(n) : true;
 }
@@ -189,7 +235,9 @@ SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::
   v.u_T = p.r + wind_t + v_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + w_dot + wind_r * slope;
-  v.theta = controls_.theta0 + p.twist + controls_.theta1c * c + controls_.theta1s * s -
+  const double elastic_twist = modes_.theta.size() ? modes_.theta.row(row).dot(q) : 0.0;
+  v.theta = elastic_twist + controls_.theta0 + p.twist + controls_.theta1c * c +
+            controls_.theta1s * s -
             model_.pitch_flap * modes_.root_slope.dot(q);
   return v;
 }
@@ -359,6 +407,8 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // (toward lag) against the lead deflection.
     g.noalias() += p.weight * (s.fz * modes_.w.row(row).transpose() -
                                s.fx * modes_.v.row(row).transpose());
+    // Torsion: the section pitching moment about the elastic axis on the twist shapes.
+    if (modes_.theta.size()) g.noalias() += (p.weight * s.moment) * modes_.theta.row(row).transpose();
   }
   // Coriolis force of the radial shortening rate on the lag deflection (the rigid blade's
   // -2 beta beta' in the lag equation), integrated on the structural grid.

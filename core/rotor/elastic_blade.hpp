@@ -45,6 +45,13 @@ struct ModalBlade {
   // int T w_k' dr by parts), K_kk = nu_k^2 M_k. Empty: diagonal from nu2 and mass.
   int hub_dof = -1;
   Eigen::MatrixXd mass_matrix, stiffness_matrix;
+  // Torsion (nonrotating modes, structure::torsion_modes) as the last degrees of freedom: the
+  // elastic twist theta(r) = sum theta_j(r) p_j (p_j: tip rotation, rad) adds to the pitch; its
+  // equation I_j (p_j'' + nu_j^2 p_j) = int theta_j M_a dr with I_j = int I_theta theta_j^2 dr /
+  // (rho R^4) and nu_j^2 = (omega_j / Omega)^2 + 1 (the propeller moment of a thin section, all
+  // its polar inertia chordwise). theta: (points, all degrees of freedom), zero for the others.
+  int torsion_first = -1;
+  Eigen::MatrixXd theta;
 };
 
 // Adds the hub rotation of a gimballed or teetering hub to cantilevered modes (see ModalBlade).
@@ -56,6 +63,10 @@ void add_hub_rotation(ModalBlade& b, const RotorModel& model);
 ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure& blade,
                        structure::BendingModeOptions options, int count,
                        const std::vector<int>& keep = {});
+
+// Appends the first `count` torsion modes (TorsionModeOptions; needs the polar inertia).
+void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
+                 structure::TorsionModeOptions options, int count);
 
 class ElasticBladeComponent : public BladeComponent {
  public:

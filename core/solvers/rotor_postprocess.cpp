@@ -53,10 +53,16 @@ RotorSolution RotorSolver::solution() const {
   // Motion.
   const auto* elastic = dynamic_cast<const rotor::ElasticBladeComponent*>(blade_.get());
   if (elastic) {
-    const int hub = elastic->modes().hub_dof;
-    for (int k = 0; k < n; ++k)
-      s.dof_names.push_back(k == hub ? (m.hub_type == io::HubType::teetering ? "teeter" : "gimbal")
-                                     : "mode " + std::to_string(k + 1 - (hub >= 0 ? 1 : 0)));
+    const int hub = elastic->modes().hub_dof, torsion = elastic->modes().torsion_first;
+    for (int k = 0; k < n; ++k) {
+      if (k == hub) {
+        s.dof_names.push_back(m.hub_type == io::HubType::teetering ? "teeter" : "gimbal");
+      } else if (torsion >= 0 && k >= torsion) {
+        s.dof_names.push_back("torsion " + std::to_string(k - torsion + 1));
+      } else {
+        s.dof_names.push_back("mode " + std::to_string(k + 1 - (hub >= 0 ? 1 : 0)));
+      }
+    }
   } else {
     s.dof_names = {"flap"};
     if (m.has_lag) s.dof_names.push_back("lag");

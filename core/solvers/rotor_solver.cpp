@@ -24,8 +24,10 @@ RotorSolver::RotorSolver(const io::Case& c) : case_(c) {
             "blade's kinematics yet");
     const structure::BladeStructure b = structure::blade_structure(case_);
     const auto o = structure::bending_options(case_, case_.controls.collective_deg * deg);
-    blade_ = std::make_unique<rotor::ElasticBladeComponent>(
-        *model_, rotor::modal_blade(*model_, b, o, case_.rotor.blade.modes.bending));
+    rotor::ModalBlade modes = rotor::modal_blade(*model_, b, o, case_.rotor.blade.modes.bending);
+    rotor::add_torsion(modes, *model_, b, structure::torsion_options(case_),
+                       case_.rotor.blade.modes.torsion);
+    blade_ = std::make_unique<rotor::ElasticBladeComponent>(*model_, std::move(modes));
   } else {
     blade_ = std::make_unique<rotor::RigidBladeComponent>(*model_);
   }

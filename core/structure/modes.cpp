@@ -298,17 +298,25 @@ TorsionModes torsion_modes(const BladeStructure& blade, const TorsionModeOptions
   TorsionModes out;
   out.omega = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   out.coefficients = eig.eigenvectors();
-  out.r = radial_grid(e, R, o.shape_points);
-  out.theta.setZero(o.shape_points, N);
-  for (int p = 0; p < o.shape_points; ++p)
+  if (o.shape_radii.empty()) {
+    out.r = radial_grid(e, R, o.shape_points);
+  } else {
+    out.r = Eigen::Map<const Eigen::VectorXd>(o.shape_radii.data(),
+                                              static_cast<Eigen::Index>(o.shape_radii.size()));
+  }
+  const int P = static_cast<int>(out.r.size());
+  out.theta.setZero(P, N);
+  for (int p = 0; p < P; ++p)
     for (int u = 0; u < N; ++u) out.theta.row(p) += eval(u, out.r[p])[0] * out.coefficients.row(u);
   for (int j = 0; j < N; ++j) {
-    const double tip = out.theta(o.shape_points - 1, j);
+    double tip = 0;
+    for (int u = 0; u < N; ++u) tip += eval(u, R)[0] * out.coefficients(u, j);
     if (tip != 0.0) {
       out.theta.col(j) /= tip;
       out.coefficients.col(j) /= tip;
     }
   }
+  out.generalized_inertia = (out.coefficients.transpose() * B * out.coefficients).diagonal();
   return out;
 }
 

@@ -66,6 +66,8 @@ struct TorsionModeOptions {
   int basis_functions = 8;
   int panels = 64;
   int shape_points = 51;
+  std::vector<double> shape_radii;  // m; when given, the shapes at these radii (0 inboard of
+                                    // the offset)
 };
 
 struct TorsionModes {
@@ -73,6 +75,7 @@ struct TorsionModes {
   Eigen::VectorXd r;           // m
   Eigen::MatrixXd theta;       // (points, modes), unit tip rotation
   Eigen::MatrixXd coefficients;
+  Eigen::VectorXd generalized_inertia;  // kg m^2: int I_theta theta^2 dr of each mode
 };
 
 TorsionModes torsion_modes(const BladeStructure& blade, const TorsionModeOptions& options = {});

@@ -128,3 +128,31 @@ def test_gimbal_and_teeter_with_elastic_blades(hub, blades, allowed):
     # coupling): toward the advancing side, within a factor of two of the estimate.
     estimate = -4.0 / 3.0 * 0.15 * sm["beta0_deg"]
     assert 0.5 * estimate > sm["beta1s_deg"] > 2.0 * estimate
+
+
+def torsion_case(GJ: float, torsion: int = 1, x_A: float = 0.05) -> dict:
+    c = case(True, 3, hub="hingeless")
+    st = c["rotor"]["blade"]["structure"]
+    st["GJ"] = [GJ, GJ]
+    st["polar_inertia"] = [2e-4, 2e-4]
+    c["rotor"]["blade"]["modes"]["torsion"] = torsion
+    c["rotor"]["blade"]["x_A_over_chord"] = x_A  # lift 5 % of the chord aft of the elastic axis
+    return c
+
+
+def test_torsion_twists_the_blade_nose_down_when_the_lift_acts_aft():
+    # The elastic twist adds to the pitch; its generalised force is the section pitching moment
+    # about the elastic axis. With the lift aft of the axis the blade twists nose down and the
+    # trim needs more collective; a torsionally stiff blade is the blade without torsion.
+    none = rc.trim(torsion_case(50.0, torsion=0)).summary()["collective_deg"]
+    stiff = rc.trim(torsion_case(1e5))
+    assert stiff.converged
+    assert stiff.summary()["collective_deg"] == pytest.approx(none, abs=1e-3)
+    soft = rc.trim(torsion_case(50.0))
+    assert soft.converged, soft.info.message
+    assert soft.motion.dof_names[-1] == "torsion 1"
+    tip_twist = soft.motion.harmonics[-1, 0].real  # deg, mean
+    assert tip_twist < -0.05
+    # The collective rises by a fraction of the tip twist (the twist grows from zero at the root).
+    rise = soft.summary()["collective_deg"] - none
+    assert 0.5 * abs(tip_twist) < rise < 1.0 * abs(tip_twist)
