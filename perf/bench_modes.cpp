@@ -6,8 +6,9 @@
 //                                -10 deg twist, n functions per direction: time per calculation
 //   BM_TorsionModes/functions:n  nonrotating torsion modes of the same blade
 //   BM_FanPlot                   the bending modes at 13 rotor speeds (a fan plot)
-//   BM_ElasticTrim/modes:n       one trimmed solution of the model rotor with an elastic blade in
-//                                n bending modes (hingeless, mu = 0.15, C_T/sigma = 0.08,
+//   BM_ElasticTrim/bending:n/torsion:t  one trimmed solution of the model rotor with an elastic
+//                                blade in n bending and t torsion modes (hingeless, mu = 0.15,
+//                                C_T/sigma = 0.08,
 //                                beta_1c = 0; 36 azimuth steps, 10 harmonics), the modes
 //                                included (target: under 100 ms on one core)
 // Run with perf/run_benchmarks.sh modes.
@@ -76,10 +77,11 @@ void BM_ElasticTrim(benchmark::State& state) {
   t.EI_flap = {200.0, 200.0};
   t.EI_lag = {2e4, 2e4};
   t.GJ = {50.0, 50.0};
+  t.polar_inertia = {2e-4, 2e-4};
   c.solution.azimuth_steps = 36;  // the issue: 10 harmonics
   c.solution.harmonics = 10;
   c.rotor.blade.modes.bending = static_cast<int>(state.range(0));
-  c.rotor.blade.modes.torsion = 0;
+  c.rotor.blade.modes.torsion = static_cast<int>(state.range(1));
   int iterations = 0;
   for (auto _ : state) {
     const auto s = solvers::solve_rotor(c, true);
@@ -93,7 +95,8 @@ void BM_ElasticTrim(benchmark::State& state) {
   set_thread_count(0);
   state.counters["trim_iterations"] = iterations;
 }
-BENCHMARK(BM_ElasticTrim)->ArgName("modes")->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ElasticTrim)->ArgNames({"bending", "torsion"})->Args({1, 0})->Args({3, 0})
+    ->Args({3, 1})->Args({5, 2})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rotorcraft::structure
