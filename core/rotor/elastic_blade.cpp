@@ -53,6 +53,13 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
   b.w_slope = columns(at_points.flap_slope, k) * R;  // d / d(r / R)
   b.v_slope = columns(at_points.lag_slope, k) * R;
   b.root_slope = entries(at_points.flap_root_slope, k) * R;
+  b.lag_root_slope = entries(at_points.lag_root_slope, k) * R;
+  // The lag damper acts at a lag hinge (articulated hub with the lag degree of freedom).
+  if (o.lag_root && *o.lag_root == structure::RootRestraint::cantilever) {
+    b.lag_damper = 0.0;
+  } else if (o.root == structure::RootRestraint::hinged) {
+    b.lag_damper = model.lag.damper * model.lag.inertia;
+  }
   b.flap_tip = columns(on_grid.flap, k).row(G - 1).transpose();
   b.flap_root = o.flap_offset / R;
   b.grid_r = on_grid.r / R;
@@ -112,6 +119,8 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
     }
     C_(k, k) = c;
   }
+  if (modes_.lag_damper > 0)
+    C_ += modes_.lag_damper * modes_.lag_root_slope * modes_.lag_root_slope.transpose();
 }
 
 void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
@@ -141,6 +150,7 @@ void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeS
   const Eigen::VectorXd nu2 = (t.omega.head(T) / Omega).array().square() + 1.0;
   const Eigen::VectorXd inertia = t.generalized_inertia.head(T) / (model.density * std::pow(R, 4));
   lengthen(b.root_slope, Eigen::VectorXd::Zero(T));
+  lengthen(b.lag_root_slope, Eigen::VectorXd::Zero(T));
   lengthen(b.flap_tip, Eigen::VectorXd::Zero(T));
   if (b.mass_matrix.size() > 0) {
     widen(b.mass_matrix);
@@ -205,6 +215,7 @@ void add_hub_rotation(ModalBlade& b, const RotorModel& model) {
   prepend_value(b.nu2, 1.0);
   prepend_value(b.mass, I);
   prepend_value(b.root_slope, 1.0);
+  prepend_value(b.lag_root_slope, 0.0);
   prepend_value(b.flap_tip, 1.0);
   b.hub_dof = 0;
   b.mass_matrix = M;
@@ -410,6 +421,9 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // Torsion: the section pitching moment about the elastic axis on the twist shapes.
     if (modes_.theta.size()) g.noalias() += (p.weight * s.moment) * modes_.theta.row(row).transpose();
   }
+  // Lag damper: the moment C zeta' at the lag hinge, zeta = -v'(e), on each mode's hinge slope.
+  if (modes_.lag_damper > 0)
+    g.noalias() -= (modes_.lag_damper * modes_.lag_root_slope.dot(q_dot)) * modes_.lag_root_slope;
   // Coriolis force of the radial shortening rate on the lag deflection (the rigid blade's
   // -2 beta beta' in the lag equation), integrated on the structural grid.
   if (has_lag_motion_) {

@@ -3,7 +3,8 @@
 // (seed Part I sections 2.2 and 2.3; issue 6 groundwork: bending only, no torsion, pitch or
 // hub degrees of freedom yet). Degrees of freedom: the modal amplitudes q_k (tip deflection / R
 // of mode k). With the rotating modes the structural and centrifugal terms are diagonal:
-//     M_k (q_k'' + nu_k^2 q_k) = int (w_k F_z - v_k F_x + 2 m s' v_k) dr   (d/dpsi, seed units)
+//     M_k (q_k'' + nu_k^2 q_k) = int (w_k F_z - v_k F_x + 2 m s' v_k) dr - C v_k'(e) zeta'
+// (d/dpsi, seed units; the last term the linear lag damper of a lag hinge, zeta = -v'(e))
 // nu_k = omega_k / Omega, M_k = int m (w_k^2 + v_k^2) dr / (rho R^3) (the generalised mass in
 // the rigid blade's inertia unit rho R^5 / R^2), w_k, v_k the mode's flap (up) and lag (lead)
 // deflections per unit q_k, F_z the section lift-direction force and F_x the drag-direction one
@@ -30,6 +31,8 @@ struct ModalBlade {
   Eigen::MatrixXd w, w_slope, v, v_slope;  // (points, modes) at the aerodynamic points, per
                                            // unit q_k; slopes d / d(r / R)
   Eigen::VectorXd root_slope;     // d w_k / d(r / R) at the flap root (pitch-flap coupling)
+  Eigen::VectorXd lag_root_slope; // d v_k / d(r / R) at the lag root (the lag damper)
+  double lag_damper = 0;          // C / (rho R^5 Omega): linear lag damper at a lag hinge
   Eigen::VectorXd flap_tip;       // w_k at the tip
   double flap_root = 0;           // e_flap / R
   // Structural grid for the inertial loads: radii r / R from the root offset to the tip,

@@ -247,6 +247,9 @@ BendingModes bending_modes(const BladeStructure& blade, double rotor_speed,
   }
   out.generalized_mass = (out.coefficients.transpose() * B * out.coefficients).diagonal();
   out.flap_root_slope = Eigen::VectorXd::Zero(N);
+  out.lag_root_slope = Eigen::VectorXd::Zero(N);
+  for (int u = Nw; u < N; ++u)
+    out.lag_root_slope += basis[1].eval(fn(u), basis[1].e)[1] * out.coefficients.row(u).transpose();
   for (int u = 0; u < Nw; ++u)
     out.flap_root_slope += basis[0].eval(fn(u), basis[0].e)[1] * out.coefficients.row(u).transpose();
   return out;

@@ -54,6 +54,7 @@ struct BendingModes {
   Eigen::MatrixXd coefficients;     // (basis, modes): c of each mode (flap functions first)
   Eigen::VectorXd generalized_mass; // kg: int m (w^2 + v^2) dr of each normalised mode
   Eigen::VectorXd flap_root_slope;  // dw/dr (1/m) just outboard of the flap root
+  Eigen::VectorXd lag_root_slope;   // dv/dr (1/m) just outboard of the lag root
 };
 
 // Coupled flap-lag modes at rotor speed Omega (rad/s). Throws InputError for bad options.

@@ -156,3 +156,29 @@ def test_torsion_twists_the_blade_nose_down_when_the_lift_acts_aft():
     # The collective rises by a fraction of the tip twist (the twist grows from zero at the root).
     rise = soft.summary()["collective_deg"] - none
     assert 0.5 * abs(tip_twist) < rise < 1.0 * abs(tip_twist)
+
+
+def test_lag_damper_damps_the_elastic_lag_motion():
+    # Articulated blade with a lag hinge (0.05 R), a lag spring and the lag degree of freedom:
+    # the damper moment C zeta' at the hinge (zeta = -v'(e)) acts on the motion only, so the mean
+    # lag stays (within 0.01 deg, the trim moving with it) while the 1/rev lag motion falls as
+    # the damper grows (the lag mode is at 0.38 / rev, below 1 / rev).
+    def lag_case(damper):
+        c = case(True, 3)
+        c["rotor"]["hub"] = {"type": "articulated", "flap_hinge_over_R": 0.05,
+                             "lag_hinge_over_R": 0.05, "lag": True, "lag_spring": 50.0,
+                             "lag_damper": damper}
+        c["rotor"]["blade"]["structure"]["EI_lag"] = [2000.0, 2000.0]
+        return c
+
+    out = []
+    for damper in (0.0, 5.0, 50.0):
+        c = lag_case(damper)
+        s = rc.trim(c)
+        assert s.converged, s.info.message
+        j = rc.modes(c).kind.index("lag")
+        out.append((s.motion.harmonics[j, 0].real, abs(s.motion.harmonics[j, 1])))
+    means, one_per_rev = zip(*out)
+    assert max(means) - min(means) < 0.01
+    assert one_per_rev[0] > one_per_rev[1] > one_per_rev[2]
+    assert one_per_rev[2] < 0.1 * one_per_rev[0]
