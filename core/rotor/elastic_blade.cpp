@@ -80,6 +80,15 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
     b.inboard_centrifugal +=
         (lo / R) / n_in * r * structure::section_at(blade.sections, r * R).mass / rho_R2;
   }
+  b.structural_damping = Eigen::VectorXd::Zero(b.nu2.size());
+  for (Eigen::Index j = 0; j < b.nu2.size(); ++j) {
+    // A rigid rotation (no curvature: its frequency is the centrifugal 1 / rev or the lag
+    // hinge's) has no strain to dissipate: only the elastic modes are damped.
+    const double curvature = at_points.flap_curvature.col(k[j]).cwiseAbs().maxCoeff() +
+                             at_points.lag_curvature.col(k[j]).cwiseAbs().maxCoeff();
+    if (curvature > 1e-9)
+      b.structural_damping[j] = blade.structural_damping * std::sqrt(b.nu2[j]) * b.mass[j];
+  }
   if (model.hub_type == io::HubType::gimballed || model.hub_type == io::HubType::teetering)
     add_hub_rotation(b, model);
   return b;
@@ -121,6 +130,7 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   }
   if (modes_.lag_damper > 0)
     C_ += modes_.lag_damper * modes_.lag_root_slope * modes_.lag_root_slope.transpose();
+  if (modes_.structural_damping.size() == n) C_ += modes_.structural_damping.asDiagonal();
 }
 
 void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
@@ -151,6 +161,11 @@ void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeS
   const Eigen::VectorXd inertia = t.generalized_inertia.head(T) / (model.density * std::pow(R, 4));
   lengthen(b.root_slope, Eigen::VectorXd::Zero(T));
   lengthen(b.lag_root_slope, Eigen::VectorXd::Zero(T));
+  {
+    // Torsion: c_j = g nu_j I_j.
+    const double g = blade.structural_damping;
+    lengthen(b.structural_damping, (g * nu2.cwiseSqrt()).cwiseProduct(inertia));
+  }
   lengthen(b.flap_tip, Eigen::VectorXd::Zero(T));
   if (b.mass_matrix.size() > 0) {
     widen(b.mass_matrix);
@@ -216,6 +231,7 @@ void add_hub_rotation(ModalBlade& b, const RotorModel& model) {
   prepend_value(b.mass, I);
   prepend_value(b.root_slope, 1.0);
   prepend_value(b.lag_root_slope, 0.0);
+  prepend_value(b.structural_damping, 0.0);
   prepend_value(b.flap_tip, 1.0);
   b.hub_dof = 0;
   b.mass_matrix = M;
@@ -421,6 +437,8 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // Torsion: the section pitching moment about the elastic axis on the twist shapes.
     if (modes_.theta.size()) g.noalias() += (p.weight * s.moment) * modes_.theta.row(row).transpose();
   }
+  if (modes_.structural_damping.size() == q_dot.size())
+    g.noalias() -= modes_.structural_damping.cwiseProduct(q_dot);
   // Lag damper: the moment C zeta' at the lag hinge, zeta = -v'(e), on each mode's hinge slope.
   if (modes_.lag_damper > 0)
     g.noalias() -= (modes_.lag_damper * modes_.lag_root_slope.dot(q_dot)) * modes_.lag_root_slope;

@@ -33,6 +33,9 @@ struct ModalBlade {
   Eigen::VectorXd root_slope;     // d w_k / d(r / R) at the flap root (pitch-flap coupling)
   Eigen::VectorXd lag_root_slope; // d v_k / d(r / R) at the lag root (the lag damper)
   double lag_damper = 0;          // C / (rho R^5 Omega): linear lag damper at a lag hinge
+  // Structural damping of the elastic modes, loss factor g as an equivalent viscous damping at
+  // each mode's frequency: c_k = g nu_k M_k (the hub rotation and rigid modes: none).
+  Eigen::VectorXd structural_damping;
   Eigen::VectorXd flap_tip;       // w_k at the tip
   double flap_root = 0;           // e_flap / R
   // Structural grid for the inertial loads: radii r / R from the root offset to the tip,

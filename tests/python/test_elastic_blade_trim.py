@@ -182,3 +182,19 @@ def test_lag_damper_damps_the_elastic_lag_motion():
     assert max(means) - min(means) < 0.01
     assert one_per_rev[0] > one_per_rev[1] > one_per_rev[2]
     assert one_per_rev[2] < 0.1 * one_per_rev[0]
+
+
+def test_structural_damping_damps_the_elastic_modes():
+    # rotor.blade.structure.structural_damping: loss factor g as an equivalent viscous damping
+    # g nu_k M_k of each elastic mode. The mean deflection stays (within 0.5 %, the trim moving
+    # with it); the 1/rev and 2/rev response of the first mode (1.5 / rev, hingeless) falls.
+    amplitudes = []
+    for g in (0.0, 0.2, 1.0):
+        c = case(True, 3, hub="hingeless")
+        c["rotor"]["blade"]["structure"]["structural_damping"] = g
+        s = rc.trim(c)
+        assert s.converged, s.info.message
+        amplitudes.append(np.abs(s.motion.harmonics[0, :3]))
+    a = np.array(amplitudes)
+    assert np.ptp(a[:, 0]) < 0.005 * a[0, 0]
+    assert a[0, 1] > a[1, 1] > a[2, 1] and a[0, 2] > a[1, 2] > a[2, 2]
