@@ -81,6 +81,9 @@ struct ModesInput {
   int bending = 3;
   int torsion = 1;
   int basis_functions = 16;
+  // Collective pitch (deg) at which the modes are computed (the stiffness dyadic turns with the
+  // pitch); not given: controls.collective_deg. The modes are not recomputed during the trim.
+  double collective_deg = unset;
 };
 
 struct Blade {

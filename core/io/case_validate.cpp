@@ -459,6 +459,9 @@ void validate_blade(const Blade& b) {
   int_range(b.modes.torsion, 0, 20, k + "modes.torsion", "torsion modes");
   int_range(b.modes.basis_functions, 1, 30, k + "modes.basis_functions",
             "modified-Galerkin functions per direction");
+  if (is_set(b.modes.collective_deg))
+    in_range(b.modes.collective_deg, -90.0, 90.0, k + "modes.collective_deg",
+             "collective pitch of the modes in degrees", false, true);
 }
 
 void validate_rotor(const Rotor& r) {

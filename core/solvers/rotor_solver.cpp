@@ -23,7 +23,10 @@ RotorSolver::RotorSolver(const io::Case& c) : case_(c) {
             "0 with an elastic blade (rotor.blade.structure): precone is not in the elastic "
             "blade's kinematics yet");
     const structure::BladeStructure b = structure::blade_structure(case_);
-    const auto o = structure::bending_options(case_, case_.controls.collective_deg * deg);
+    const auto& mi = case_.rotor.blade.modes;
+    const double collective =
+        (io::is_set(mi.collective_deg) ? mi.collective_deg : case_.controls.collective_deg) * deg;
+    const auto o = structure::bending_options(case_, collective);
     rotor::ModalBlade modes = rotor::modal_blade(*model_, b, o, case_.rotor.blade.modes.bending);
     rotor::add_torsion(modes, *model_, b, structure::torsion_options(case_),
                        case_.rotor.blade.modes.torsion);

@@ -86,7 +86,10 @@ TorsionModeOptions torsion_options(const io::Case& c) {
 CaseModes case_modes(const io::Case& c, double rotor_speed, double collective) {
   CaseModes out;
   out.rotor_speed = std::isnan(rotor_speed) ? case_rotor_speed(c) : rotor_speed;
-  out.collective = std::isnan(collective) ? c.controls.collective_deg * deg : collective;
+  const auto& mi = c.rotor.blade.modes;
+  out.collective = !std::isnan(collective) ? collective
+                   : io::is_set(mi.collective_deg) ? mi.collective_deg * deg
+                                                   : c.controls.collective_deg * deg;
   const BladeStructure b = blade_structure(c);
   const auto& m = c.rotor.blade.modes;
   BendingModes all = bending_modes(b, out.rotor_speed, bending_options(c, out.collective));

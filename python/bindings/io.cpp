@@ -86,7 +86,8 @@ void bind_io(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("bending", &ModesInput::bending)
       .def_readwrite("torsion", &ModesInput::torsion)
-      .def_readwrite("basis_functions", &ModesInput::basis_functions);
+      .def_readwrite("basis_functions", &ModesInput::basis_functions)
+      .def_readwrite("collective_deg", &ModesInput::collective_deg);
 
   py::class_<AirfoilStation>(m, "AirfoilStation")
       .def(py::init<>())

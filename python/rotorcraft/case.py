@@ -680,6 +680,9 @@ SCHEMA = Section(
                                 "torsion": Integer(doc="torsion modes kept"),
                                 "basis_functions": Integer(
                                     doc="modified-Galerkin functions per direction"),
+                                "collective_deg": Number(
+                                    nullable=True, unit="deg",
+                                    doc="collective of the modes (default: controls)"),
                             },
                         ),
                     },

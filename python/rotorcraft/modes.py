@@ -67,6 +67,12 @@ def _modes(core: Any, radius: float, rotor_speed: float, collective_deg: float) 
         torsion=np.array(t.theta))
 
 
+def _modes_collective(core: Any) -> float:
+    """rotor.blade.modes.collective_deg, else controls.collective_deg."""
+    value = core.rotor.blade.modes.collective_deg
+    return core.controls.collective_deg if math.isnan(value) else value
+
+
 def modes(case: CaseSource, rotor_speed: float | None = None,
           collective_deg: float | None = None) -> BladeModes:
     """The blade modes of ``case`` at ``rotor_speed`` (rad/s; None: the case's) and
@@ -79,7 +85,7 @@ def modes(case: CaseSource, rotor_speed: float | None = None,
         if not (math.isfinite(speed) and speed >= 0):
             raise CaseError(f"rotor_speed: got {rotor_speed!r}; expected a rotor speed >= 0 "
                             "rad/s", "rotor_speed")
-    theta = core.controls.collective_deg if collective_deg is None else float(collective_deg)
+    theta = _modes_collective(core) if collective_deg is None else float(collective_deg)
     del core_speed
     return _modes(core, core.rotor.radius, speed, theta)
 
@@ -133,7 +139,7 @@ def fan_plot(case: CaseSource, rotor_speed_fractions: Sequence[float] = tuple(np
     c = _as_case(case, None)
     core = c.to_core()
     nominal = _core.case_rotor_speed(core)
-    theta = core.controls.collective_deg if collective_deg is None else float(collective_deg)
+    theta = _modes_collective(core) if collective_deg is None else float(collective_deg)
     fractions = np.asarray(rotor_speed_fractions, dtype=float)
     if fractions.ndim != 1 or fractions.size < 1 or np.any(fractions < 0) or \
             not np.all(np.isfinite(fractions)):

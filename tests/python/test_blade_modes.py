@@ -100,3 +100,19 @@ def test_modes_without_a_structure_table_say_so():
     with pytest.raises(rc.CaseError) as info:
         rc.modes(rc.examples.load("model_rotor"))
     assert str(info.value).startswith("rotor.blade.structure: got (not given)")
+
+
+def test_modes_collective_key():
+    # rotor.blade.modes.collective_deg sets the pitch of the modes (default: the controls'); the
+    # argument of rc.modes overrides both. The flap-lag coupling moves the frequencies with it.
+    case = rc.examples.load("hingeless_blade")
+    default = rc.modes(case)
+    case["rotor"]["blade"]["modes"]["collective_deg"] = 30.0
+    keyed = rc.modes(case)
+    assert keyed.collective_deg == pytest.approx(30.0)
+    assert abs(keyed.frequencies_per_rev[0] - default.frequencies_per_rev[0]) > 0.05
+    argument = rc.modes(case, collective_deg=8.0)
+    np.testing.assert_allclose(argument.frequencies_per_rev, default.frequencies_per_rev)
+    case["rotor"]["blade"]["modes"]["collective_deg"] = 120.0
+    with pytest.raises(rc.CaseError, match="rotor.blade.modes.collective_deg: got 120"):
+        rc.load_case(case)
