@@ -418,6 +418,9 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
     out.lag_moment += arm.x() * g.y() - arm.y() * g.x();
     out.torsion_moment += arm.y() * g.z() - arm.z() * g.y();
   });
+  // The sections' own pitching moments about the elastic axis (aerodynamic centre offset, c_m).
+  for (std::size_t i = 0; i < model_.points.size(); ++i)
+    if (model_.points[i].r >= r) out.torsion_moment += model_.points[i].weight * loads[i].moment;
   return out;
 }
 

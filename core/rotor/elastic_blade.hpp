@@ -113,7 +113,8 @@ class ElasticBladeComponent : public BladeComponent {
   // frame. force: (radial, toward the rotation, up) that the outboard part exerts on the inboard;
   // moments about the deflected section: flap (tip-up bending positive, = EI w'' for a pure flap
   // deflection), lag (lead bending positive, = EI v''), and the torsion about the span (nose-up
-  // positive).
+  // positive: the forces' moments and the sections' aerodynamic pitching moments; the torsional
+  // inertia is not included yet).
   struct StationLoads {
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
     double flap_moment = 0, lag_moment = 0, torsion_moment = 0;
