@@ -116,17 +116,15 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   has_lag_motion_ = modes_.grid_v.size() > 0 && modes_.grid_v.cwiseAbs().maxCoeff() > 0.0;
   shortening_.resize(modes_.grid_r.size());
   shortening_rate_.resize(modes_.grid_r.size());
+  // The full matrix: with a hub rotation the degrees of freedom are coupled through the
+  // aerodynamic damping too (a diagonal estimate lets soft blades on a gimbal diverge).
   C_ = Eigen::MatrixXd::Zero(n, n);
-  for (int k = 0; k < n; ++k) {
-    double c = 0;
-    for (std::size_t i = 0; i < model.points.size(); ++i) {
-      const auto& p = model.points[i];
-      const double w = modes_.w(static_cast<Eigen::Index>(i), k);
-      const double v = modes_.v(static_cast<Eigen::Index>(i), k);
-      if (p.lifting) c += p.weight * 0.5 * model.lock_lift_slope * p.chord * p.r * w * w;
-      c += p.weight * 0.01 * p.chord * p.r * v * v;
-    }
-    C_(k, k) = c;
+  for (std::size_t i = 0; i < model.points.size(); ++i) {
+    const auto& p = model.points[i];
+    const Eigen::Index row = static_cast<Eigen::Index>(i);
+    const Eigen::VectorXd w = modes_.w.row(row).transpose(), v = modes_.v.row(row).transpose();
+    if (p.lifting) C_.noalias() += (p.weight * 0.5 * model.lock_lift_slope * p.chord * p.r) * w * w.transpose();
+    C_.noalias() += (p.weight * 0.01 * p.chord * p.r) * v * v.transpose();
   }
   if (modes_.lag_damper > 0)
     C_ += modes_.lag_damper * modes_.lag_root_slope * modes_.lag_root_slope.transpose();

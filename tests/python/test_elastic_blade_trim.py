@@ -198,3 +198,25 @@ def test_structural_damping_damps_the_elastic_modes():
     a = np.array(amplitudes)
     assert np.ptp(a[:, 0]) < 0.005 * a[0, 0]
     assert a[0, 1] > a[1, 1] > a[2, 1] and a[0, 2] > a[1, 2] > a[2, 2]
+
+
+def test_soft_gimballed_proprotor_blade_converges():
+    # Regression: a three-bladed gimballed rotor with a soft elastic blade (the hingeless_blade
+    # example's stiffness, flap 1.18 / rev and lag 0.76 / rev cantilevered at the axis) diverged
+    # while the harmonic balance's damping estimate was diagonal: the aerodynamic damping couples
+    # the hub rotation with the flap modes (ElasticBladeComponent: the full matrix).
+    c = rc.examples.load("hingeless_blade")
+    c["rotor"]["blades"] = 3
+    c["rotor"]["hub"] = {"type": "gimballed"}
+    c["rotor"]["blade"]["twist_deg"] = -30.0
+    c["rotor"]["blade"]["chord"] = 0.462
+    c["rotor"]["blade"]["modes"] = {"bending": 3, "torsion": 0}
+    c["operating"] = {"advance_ratio": 0.1}
+    c["trim"] = {"type": "wind_tunnel", "targets": {"CT_over_sigma": 0.08, "beta1c_deg": 0.0},
+                 "variables": ["collective", "cyclic_sin"]}
+    c["controls"] = {"collective_deg": 28.0}
+    for steps in (24, 48):
+        c["solution"] = {"azimuth_steps": steps}
+        s = rc.trim(c)
+        assert s.converged, (steps, s.info.message)
+        assert s.summary()["CT_over_sigma"] == pytest.approx(0.08, rel=1e-3)
