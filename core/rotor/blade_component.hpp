@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/aero/section_aero.hpp"
+#include "core/rotor/rotor_model.hpp"
 #include "core/solvers/dynamic_component.hpp"
 
 namespace rotorcraft::rotor {
@@ -62,6 +63,33 @@ struct RootLoads {
 struct SectionVelocity {
   double u_T = 0, u_P = 0, u_R = 0, theta = 0, lambda = 0, lambda_i = 0;
 };
+
+// The section-aerodynamics options of a rotor model (both blade models use them).
+inline aero::SectionOptions section_options(const RotorModel& m) {
+  aero::SectionOptions o;
+  o.tip_mach = m.tip_mach;
+  o.yawed_flow = m.yawed_flow;
+  o.radial_drag = m.radial_drag;
+  o.linear = m.section_model == io::SectionModel::linear;
+  o.linear_lift_slope = m.linear_lift_slope;
+  o.linear_drag = m.linear_drag;
+  return o;
+}
+
+// Root loads of one blade from rotating-hub components (e_r, e_t, e_z at azimuth psi) to shaft
+// axes.
+inline RootLoads to_shaft_axes(double psi, const Eigen::Vector3d& force,
+                               const Eigen::Vector3d& moment,
+                               const Eigen::Vector3d& aero_moment) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  Eigen::Matrix3d R;
+  R << c, -s, 0, s, c, 0, 0, 0, 1;
+  RootLoads out;
+  out.force = R * force;
+  out.moment = R * moment;
+  out.aero_moment = R * aero_moment;
+  return out;
+}
 
 class BladeComponent : public solvers::DynamicComponent {
  public:

@@ -95,13 +95,7 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
 }
 
 ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade modes)
-    : model_(model), modes_(std::move(modes)) {
-  section_options_.tip_mach = model.tip_mach;
-  section_options_.yawed_flow = model.yawed_flow;
-  section_options_.radial_drag = model.radial_drag;
-  section_options_.linear = model.section_model == io::SectionModel::linear;
-  section_options_.linear_lift_slope = model.linear_lift_slope;
-  section_options_.linear_drag = model.linear_drag;
+    : model_(model), modes_(std::move(modes)), section_options_(section_options(model)) {
   const int n = dof_count();
   if (modes_.mass_matrix.size() == 0) {
     M_ = modes_.mass.asDiagonal();
@@ -380,14 +374,7 @@ RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
     (aero ? aero_moment : moment) += pos.cross(f);
   });
   moment += aero_moment;
-  const double c = std::cos(psi), sn = std::sin(psi);
-  Eigen::Matrix3d Rot;
-  Rot << c, -sn, 0, sn, c, 0, 0, 0, 1;
-  RootLoads out;
-  out.force = Rot * force;
-  out.moment = Rot * moment;
-  out.aero_moment = Rot * aero_moment;
-  return out;
+  return to_shaft_axes(psi, force, moment, aero_moment);
 }
 
 ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(

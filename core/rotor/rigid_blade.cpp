@@ -4,13 +4,8 @@
 
 namespace rotorcraft::rotor {
 
-RigidBladeComponent::RigidBladeComponent(const RotorModel& model) : model_(model) {
-  section_options_.tip_mach = model.tip_mach;
-  section_options_.yawed_flow = model.yawed_flow;
-  section_options_.radial_drag = model.radial_drag;
-  section_options_.linear = model.section_model == io::SectionModel::linear;
-  section_options_.linear_lift_slope = model.linear_lift_slope;
-  section_options_.linear_drag = model.linear_drag;
+RigidBladeComponent::RigidBladeComponent(const RotorModel& model)
+    : model_(model), section_options_(section_options(model)) {
   const int n = dof_count();
   M_ = Eigen::MatrixXd::Identity(n, n);
   K_ = Eigen::MatrixXd::Zero(n, n);
@@ -152,15 +147,7 @@ RootLoads RigidBladeComponent::root_loads(double psi, const BladeMotion& m,
     aero_moment += pos.cross(fa);
   }
   moment += aero_moment;
-  // To shaft axes.
-  const double c = std::cos(psi), s = std::sin(psi);
-  Eigen::Matrix3d R;
-  R << c, -s, 0, s, c, 0, 0, 0, 1;
-  RootLoads out;
-  out.force = R * force;
-  out.moment = R * moment;
-  out.aero_moment = R * aero_moment;
-  return out;
+  return to_shaft_axes(psi, force, moment, aero_moment);
 }
 
 }  // namespace rotorcraft::rotor
