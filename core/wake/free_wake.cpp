@@ -10,9 +10,6 @@
 #include "core/wake/free_wake_detail.hpp"
 
 namespace rotorcraft::wake {
-namespace {
-Point3 add3(const Point3& a, const Point3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-}  // namespace
 
 namespace detail {
 
@@ -123,7 +120,7 @@ FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<doubl
         }
         interactions += static_cast<double>(f.size() * n);
         for (int k = 0; k <= Km; ++k)
-          V[at(li, k)] = add3({mu[0] + u[k], mu[1] + v[k], mu[2] + w[k]},
+          V[at(li, k)] = detail::add({mu[0] + u[k], mu[1] + v[k], mu[2] + w[k]},
                               detail::local_induction(o, *nodes, gamma, li, k));
       }
     });

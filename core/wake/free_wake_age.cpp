@@ -44,9 +44,10 @@ double distance_to_segment(const Point3& p, const Point3& a, const Point3& b) {
   return std::sqrt(h2);
 }
 
-Point3 add(const Point3& a, const Point3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 
 }  // namespace
+
+using detail::add;
 
 int automatic_free_turns(double mu, int turns) {
   // Hover and axial flight: the whole stored wake stays under the rotor. Forward flight: two

@@ -13,6 +13,10 @@ inline std::size_t node_at(int J, int K, int l, int k) {
   return static_cast<std::size_t>(((l % J) + J) % J) * (static_cast<std::size_t>(K) + 1) + k;
 }
 
+inline Point3 add(const Point3& a, const Point3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+
 // The field the tip-vortex nodes move in: every blade's far-wake model (no near-wake unknowns;
 // the seed replaces the reference blade's near wake by its far model off the blade), with the
 // reference blade's bound vortex, since the nodes are off the blade.

@@ -56,6 +56,21 @@ BladeStructure table_blade(double R, double m, double EIf, double EIl, double GJ
   return b;
 }
 
+// Rapidly varying blade: a stiff, heavy root section to 0.25 R, a stiffness step at 0.6 R and
+// a tip mass band from 0.9 R (steps in mass and stiffness, the modified Galerkin method's case).
+BladeStructure stepped_blade(double R) {
+  BladeStructure b;
+  b.radius = R;
+  b.sections.r = {0, 0.25 * R, 0.25 * R, 0.6 * R, 0.6 * R, 0.9 * R, 0.9 * R, R};
+  b.sections.mass = {30, 30, 10, 10, 10, 10, 40, 40};
+  b.sections.EI_flap = {3e6, 3e6, 3e5, 3e5, 1.5e5, 1.5e5, 1.5e5, 1.5e5};
+  b.sections.EI_lag = {3e8, 3e8, 3e7, 3e7, 1.5e7, 1.5e7, 1.5e7, 1.5e7};
+  b.sections.GJ = std::vector<double>(8, kGJ);
+  b.sections.I_theta = std::vector<double>(8, kItheta);
+  b.sections.twist = std::vector<double>(8, 0.0);
+  return b;
+}
+
 // Rotor speed for a nondimensional lambda = Omega sqrt(m L^4 / EI).
 double rotor_speed(double lambda, double m, double EI, double L) {
   return lambda * std::sqrt(EI / (m * L * L * L * L));
@@ -167,15 +182,7 @@ TEST(BladeModesReference, ConvergesWithTheMesh) {
   const double R = 6.0, Omega = rotor_speed(8.0, kMass, kEIflap, R);
   const BladeStructure twisted =
       table_blade(R, kMass, kEIflap, 20 * kEIflap, kGJ, kItheta, 0.0, -10 * deg);
-  BladeStructure stepped;  // the stepped blade of BladeModesConvergence (flap only here)
-  stepped.radius = R;
-  stepped.sections.r = {0, 0.25 * R, 0.25 * R, 0.6 * R, 0.6 * R, 0.9 * R, 0.9 * R, R};
-  stepped.sections.mass = {30, 30, 10, 10, 10, 10, 40, 40};
-  stepped.sections.EI_flap = {3e6, 3e6, 3e5, 3e5, 1.5e5, 1.5e5, 1.5e5, 1.5e5};
-  stepped.sections.EI_lag = {3e8, 3e8, 3e7, 3e7, 1.5e7, 1.5e7, 1.5e7, 1.5e7};
-  stepped.sections.GJ = std::vector<double>(8, kGJ);
-  stepped.sections.I_theta = std::vector<double>(8, kItheta);
-  stepped.sections.twist = std::vector<double>(8, 0.0);
+  const BladeStructure stepped = stepped_blade(R);  // of BladeModesConvergence
   for (const BladeStructure* b : {&twisted, static_cast<const BladeStructure*>(&stepped)}) {
     fe::BendingOptions o;
     o.radius = R;
@@ -589,15 +596,7 @@ TEST(BladeModesCoupling, DistinctOffsetsMatchTheReference) {
 // functions give n flap modes), and the default n within 0.5 % for modes 1-3.
 TEST(BladeModesConvergence, SteppedBladeConvergesWithTheBasis) {
   const double R = 6.0, Omega = rotor_speed(6.0, kMass, kEIflap, R);
-  BladeStructure b;
-  b.radius = R;
-  b.sections.r = {0, 0.25 * R, 0.25 * R, 0.6 * R, 0.6 * R, 0.9 * R, 0.9 * R, R};
-  b.sections.mass = {30, 30, 10, 10, 10, 10, 40, 40};
-  b.sections.EI_flap = {3e6, 3e6, 3e5, 3e5, 1.5e5, 1.5e5, 1.5e5, 1.5e5};
-  b.sections.EI_lag = {3e8, 3e8, 3e7, 3e7, 1.5e7, 1.5e7, 1.5e7, 1.5e7};
-  b.sections.GJ = std::vector<double>(8, kGJ);
-  b.sections.I_theta = std::vector<double>(8, kItheta);
-  b.sections.twist = std::vector<double>(8, 0.0);
+  const BladeStructure b = stepped_blade(R);
 
   fe::BendingOptions o;
   o.radius = R;
