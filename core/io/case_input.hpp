@@ -51,6 +51,10 @@ struct Hub {
   // not given: rigid control system).
   double pitch_bearing_over_R = unset;  // not given: the flap hinge offset
   double control_stiffness = unset;
+  double control_damping = 0.0;     // N m s/rad, with control_stiffness (elastic blade)
+  // Lag damper relief: the damper moment is lag_damper * zeta' up to this moment (N m), then
+  // constant (elastic blade; not given: linear).
+  double lag_damper_limit = unset;
 };
 
 struct AirfoilStation {
@@ -84,6 +88,10 @@ struct ModesInput {
   // Collective pitch (deg) at which the modes are computed (the stiffness dyadic turns with the
   // pitch); not given: controls.collective_deg. The modes are not recomputed during the trim.
   double collective_deg = unset;
+  // Kinematic pitch-bending couplings K_Pi, one per bending mode kept (added to tan(delta3)
+  // times each mode's flap root slope); empty: delta3 only.
+  std::vector<double> pitch_coupling;
+  bool gravity = true;              // the blades' weight in the equations and loads
 };
 
 struct Blade {

@@ -340,6 +340,14 @@ void validate_hub(const Hub& h, int blades) {
   if (is_set(h.control_stiffness))
     non_negative(h.control_stiffness, "rotor.hub.control_stiffness",
                  "control-system torsional stiffness in N m/rad");
+  non_negative(h.control_damping, "rotor.hub.control_damping",
+               "control-system damping in N m s/rad");
+  if (h.control_damping > 0 && !is_set(h.control_stiffness))
+    fail("rotor.hub.control_damping", std::to_string(h.control_damping),
+         "a flexible control system: give rotor.hub.control_stiffness too");
+  if (is_set(h.lag_damper_limit))
+    positive(h.lag_damper_limit, "rotor.hub.lag_damper_limit",
+             "the lag damper's moment limit in N m");
 }
 
 void validate_structure(const BladeStructureInput& s, const std::string& k) {
@@ -462,6 +470,16 @@ void validate_blade(const Blade& b) {
   if (is_set(b.modes.collective_deg))
     in_range(b.modes.collective_deg, -90.0, 90.0, k + "modes.collective_deg",
              "collective pitch of the modes in degrees", false, true);
+  if (!b.modes.pitch_coupling.empty()) {
+    if (static_cast<int>(b.modes.pitch_coupling.size()) != b.modes.bending)
+      fail(k + "modes.pitch_coupling", std::to_string(b.modes.pitch_coupling.size()) + " values",
+           "one K_Pi per bending mode kept (modes.bending = " + std::to_string(b.modes.bending) +
+               ")");
+    for (std::size_t i = 0; i < b.modes.pitch_coupling.size(); ++i)
+      if (!std::isfinite(b.modes.pitch_coupling[i]))
+        fail(k + "modes.pitch_coupling[" + std::to_string(i) + "]",
+             std::to_string(b.modes.pitch_coupling[i]), "a finite coupling (rad per unit q)");
+  }
 }
 
 void validate_rotor(const Rotor& r) {

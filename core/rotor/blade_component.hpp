@@ -19,6 +19,7 @@ struct FlightCondition {
   double mu_x = 0;   // in-plane wind component along shaft x (aft), / Omega R
   double mu_y = 0;   // lateral (kept zero in wind-tunnel cases)
   double mu_z = 0;   // axial component, positive down through the disk (climb)
+  double shaft_angle = 0;  // rad, positive aft tilt (gravity's direction in shaft axes)
 };
 
 struct ControlAngles {
@@ -109,6 +110,8 @@ class BladeComponent : public solvers::DynamicComponent {
   // The flap angle (tip-path plane) as a combination of the degrees of freedom: beta = c . q
   // (plus the precone a gimbal or teeter hub carries).
   virtual Eigen::VectorXd flap_combination() const = 0;
+  // The flap angle the degrees of freedom do not carry (precone), added to c . q.
+  virtual double flap_offset() const = 0;
 };
 
 }  // namespace rotorcraft::rotor

@@ -71,8 +71,15 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
   b.grid_weight[0] *= 0.5;
   b.grid_weight[G - 1] *= 0.5;
   b.grid_mass.resize(G);
-  for (int i = 0; i < G; ++i)
-    b.grid_mass[i] = structure::section_at(blade.sections, on_grid.r[i]).mass / rho_R2;
+  b.grid_cg.resize(G);
+  b.grid_twist.resize(G);
+  for (int i = 0; i < G; ++i) {
+    const auto sec = structure::section_at(blade.sections, on_grid.r[i]);
+    b.grid_mass[i] = sec.mass / rho_R2;
+    b.grid_cg[i] = sec.cg / R;
+    b.grid_twist[i] = sec.twist;
+  }
+  b.modes_collective = o.collective;
   // Inboard of the offset the blade does not deflect: its centrifugal force only.
   const int n_in = 32;
   for (int i = 0; i < n_in; ++i) {
@@ -97,13 +104,7 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
 ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade modes)
     : model_(model), modes_(std::move(modes)), section_options_(section_options(model)) {
   const int n = dof_count();
-  if (modes_.mass_matrix.size() == 0) {
-    M_ = modes_.mass.asDiagonal();
-    K_ = modes_.nu2.cwiseProduct(modes_.mass).asDiagonal();
-  } else {
-    M_ = modes_.mass_matrix;
-    K_ = modes_.stiffness_matrix;
-  }
+  assemble_couplings(modes_, model, M_, K_);
   // Damping estimate: the aerodynamic damping of linear lift, (1 / M_k) int 1/2 a c r w_k^2 dr
   // (the rigid blade's gamma / 8 for the rigid flap mode), and profile-drag damping of the lag
   // part with c_d ~ 0.01.
@@ -123,58 +124,20 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   if (modes_.lag_damper > 0)
     C_ += modes_.lag_damper * modes_.lag_root_slope * modes_.lag_root_slope.transpose();
   if (modes_.structural_damping.size() == n) C_ += modes_.structural_damping.asDiagonal();
-}
-
-void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
-                 structure::TorsionModeOptions o, int count) {
-  if (count <= 0) return;
-  const double R = model.radius, Omega = model.omega;
-  o.shape_radii.clear();
-  for (const auto& p : model.points) o.shape_radii.push_back(p.r * R);
-  const structure::TorsionModes t = structure::torsion_modes(blade, o);
-  require(count <= t.omega.size(), "rotor.blade.modes.torsion", count,
-          "at most " + std::to_string(t.omega.size()) + " torsion modes");
-  const Eigen::Index n = b.nu2.size(), T = count;
-  auto widen = [T](Eigen::MatrixXd& x) {
-    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(x.rows(), x.cols() + T);
-    y.leftCols(x.cols()) = x;
-    x = y;
-  };
-  auto lengthen = [T](Eigen::VectorXd& x, const Eigen::VectorXd& tail) {
-    Eigen::VectorXd y(x.size() + T);
-    y.head(x.size()) = x;
-    y.tail(T) = tail;
-    x = y;
-  };
-  for (auto* x : {&b.w, &b.w_slope, &b.v, &b.v_slope, &b.grid_w, &b.grid_v, &b.grid_w_slope,
-                  &b.grid_v_slope})
-    widen(*x);
-  const Eigen::VectorXd nu2 = (t.omega.head(T) / Omega).array().square() + 1.0;
-  const Eigen::VectorXd inertia = t.generalized_inertia.head(T) / (model.density * std::pow(R, 4));
-  lengthen(b.root_slope, Eigen::VectorXd::Zero(T));
-  lengthen(b.lag_root_slope, Eigen::VectorXd::Zero(T));
-  {
-    // Torsion: c_j = g nu_j I_j.
-    const double g = blade.structural_damping;
-    lengthen(b.structural_damping, (g * nu2.cwiseSqrt()).cwiseProduct(inertia));
+  if (modes_.pitch_dof >= 0) C_(modes_.pitch_dof, modes_.pitch_dof) += modes_.control_damping;
+  // Aerodynamic spring estimate: the linear lift of a twist, 1/2 a c r^2 theta_t, on the flap
+  // shapes (S_kt = -int 1/2 a c r^2 w_k theta_t dr); without it the iteration between a soft
+  // torsion and the flap it drives through a cg offset can diverge where the solution exists.
+  if (modes_.pitch_dof >= 0 || modes_.torsion_first >= 0) {
+    S_ = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t i = 0; i < model.points.size(); ++i) {
+      const auto& p = model.points[i];
+      if (!p.lifting) continue;
+      const Eigen::Index row = static_cast<Eigen::Index>(i);
+      S_.noalias() -= (p.weight * 0.5 * model.lock_lift_slope * p.chord * p.r * p.r) *
+                      modes_.w.row(row).transpose() * modes_.theta.row(row);
+    }
   }
-  lengthen(b.flap_tip, Eigen::VectorXd::Zero(T));
-  if (b.mass_matrix.size() > 0) {
-    widen(b.mass_matrix);
-    widen(b.stiffness_matrix);
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + T, n + T), K = M;
-    M.topLeftCorner(n, n) = b.mass_matrix.leftCols(n);
-    K.topLeftCorner(n, n) = b.stiffness_matrix.leftCols(n);
-    M.bottomRightCorner(T, T) = inertia.asDiagonal();
-    K.bottomRightCorner(T, T) = nu2.cwiseProduct(inertia).asDiagonal();
-    b.mass_matrix = M;
-    b.stiffness_matrix = K;
-  }
-  lengthen(b.nu2, nu2);
-  lengthen(b.mass, inertia);
-  b.theta = Eigen::MatrixXd::Zero(b.w.rows(), n + T);
-  b.theta.rightCols(T) = t.theta.leftCols(T);
-  b.torsion_first = static_cast<int>(n);
 }
 
 bool ElasticBladeComponent::harmonic_allowed(int dof, int n) const {
@@ -253,11 +216,10 @@ SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::
   const double wind_t = flight_.mu_x * s + flight_.mu_y * c;
   v.u_T = p.r + wind_t + v_dot;
   v.u_R = wind_r;
-  v.u_P = v.lambda + w_dot + wind_r * slope;
+  v.u_P = v.lambda + w_dot + wind_r * (slope + modes_.precone);
   const double elastic_twist = modes_.theta.size() ? modes_.theta.row(row).dot(q) : 0.0;
   v.theta = elastic_twist + controls_.theta0 + p.twist + controls_.theta1c * c +
-            controls_.theta1s * s -
-            model_.pitch_flap * modes_.root_slope.dot(q);
+            controls_.theta1s * s - modes_.pitch_coupling.dot(q);
   return v;
 }
 
@@ -272,7 +234,7 @@ BladeMotion ElasticBladeComponent::motion(const Eigen::VectorXd& q, const Eigen:
   m.q_dot = q_dot;
   m.q_ddot = q_ddot.size() == q.size() ? q_ddot : Eigen::VectorXd::Zero(q.size());
   const Eigen::VectorXd c = flap_combination();
-  m.beta = c.dot(q);
+  m.beta = c.dot(q) + modes_.precone;
   m.beta_dot = c.dot(q_dot);
   m.beta_ddot = c.dot(m.q_ddot);
   return m;
@@ -293,13 +255,15 @@ void ElasticBladeComponent::foreshortening(const Eigen::VectorXd& q, const Eigen
                                            Eigen::VectorXd& s, Eigen::VectorXd& s_dot,
                                            const Eigen::VectorXd* q_ddot,
                                            Eigen::VectorXd* s_ddot) const {
-  // s(r) = 1/2 int_e^r (w'^2 + v'^2) dr, its rate int (w' w_dot' + v' v_dot') dr and (when
-  // q_ddot is given) its acceleration int (w' w_ddot' + w_dot'^2 + v' v_ddot' + v_dot'^2) dr,
-  // on the grid by the trapezoidal rule.
+  // s(r) = 1/2 int_e^r (w_p'^2 + v'^2) dr with the total flap slope w_p' = beta_p + w' of the
+  // preconed blade, its rate int (w_p' w_dot' + v' v_dot') dr and (when q_ddot is given) its
+  // acceleration int (w_p' w_ddot' + w_dot'^2 + v' v_ddot' + v_dot'^2) dr, on the grid by the
+  // trapezoidal rule.
   const Eigen::Index G = modes_.grid_r.size();
   double a_prev = 0.0, b_prev = 0.0, c_prev = 0.0;
   for (Eigen::Index i = 0; i < G; ++i) {
-    const double ws = modes_.grid_w_slope.row(i).dot(q), vs = modes_.grid_v_slope.row(i).dot(q);
+    const double ws = modes_.grid_w_slope.row(i).dot(q) + modes_.precone;
+    const double vs = modes_.grid_v_slope.row(i).dot(q);
     const double wr = modes_.grid_w_slope.row(i).dot(q_dot);
     const double vr = modes_.grid_v_slope.row(i).dot(q_dot);
     const double a = 0.5 * (ws * ws + vs * vs), b = ws * wr + vs * vr;
@@ -322,10 +286,22 @@ void ElasticBladeComponent::foreshortening(const Eigen::VectorXd& q, const Eigen
   }
 }
 
+double ElasticBladeComponent::cyclic_pitch(double psi) const {
+  return controls_.theta1c * std::cos(psi) + controls_.theta1s * std::sin(psi);
+}
+
+Eigen::Vector3d ElasticBladeComponent::gravity(double psi) const {
+  // Gravity -g k_E is (g sin alpha, 0, -g cos alpha) in shaft axes tilted aft by alpha; in the
+  // rotating frame (e_r, e_t, e_z) at psi (psi = 0 aft).
+  const double G = modes_.gravity, a = flight_.shaft_angle;
+  return G * Eigen::Vector3d(std::sin(a) * std::cos(psi), -std::sin(a) * std::sin(psi),
+                             -std::cos(a));
+}
+
 template <class Visit>
-void ElasticBladeComponent::for_each_force(const BladeMotion& m,
+void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
                                            const std::vector<aero::SectionLoads>& loads,
-                                           Visit&& visit) const {
+                                           Visit&& visit, bool weight) const {
   const Eigen::Index G = modes_.grid_r.size();
   Eigen::VectorXd shortening(G), rate(G), acceleration(G);
   foreshortening(m.q, m.q_dot, shortening, rate, &m.q_ddot, &acceleration);
@@ -336,82 +312,117 @@ void ElasticBladeComponent::for_each_force(const BladeMotion& m,
     const double f = x - static_cast<double>(j);
     return (1 - f) * shortening[j] + f * shortening[j + 1];
   };
+  const Eigen::Vector3d g = weight ? gravity(psi) : Eigen::Vector3d::Zero();
+  const double cyclic = cyclic_pitch(psi);
   for (Eigen::Index i = 0; i < G; ++i) {
     const double w = modes_.grid_w.row(i).dot(m.q), v = modes_.grid_v.row(i).dot(m.q);
     const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
     const double w_ddot = modes_.grid_w.row(i).dot(m.q_ddot);
     const double v_ddot = modes_.grid_v.row(i).dot(m.q_ddot);
-    const double x = modes_.grid_r[i] - shortening[i];
+    const double r = modes_.grid_r[i], x = r - shortening[i], z = modes_.precone * r + w;
     const double mass = modes_.grid_weight[i] * modes_.grid_mass[i];
+    // The section's pitch and pitch acceleration (commanded, kinematic coupling, twist dofs).
+    const double theta_mean = modes_.modes_collective + modes_.grid_twist[i];
+    const double phi = modes_.grid_phi.row(i).dot(m.q);
+    const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
+    const double phi_ddot = -cyclic + modes_.grid_phi.row(i).dot(m.q_ddot);
+    // The cg, x_I aft of the elastic axis: (y, z) offset -x_I (cos theta, sin theta), its
+    // acceleration from the pitch acceleration (linearised about the modes' pitch).
+    const double xI = modes_.grid_cg[i];
+    const double y_cg = v - xI * std::cos(theta), z_cg = z - xI * std::sin(theta);
+    const double y_ddot = v_ddot + xI * std::sin(theta_mean) * phi_ddot;
+    const double z_ddot = w_ddot - xI * std::cos(theta_mean) * phi_ddot;
     // With the radial motion -s of the shortening: its acceleration -s'' and its Coriolis force
     // 2 s' (the rigid blade's 2 beta beta').
-    const Eigen::Vector3d f = mass * Eigen::Vector3d(x + 2.0 * v_dot + acceleration[i],
-                                                     v - v_ddot + 2.0 * rate[i], -w_ddot);
-    visit(modes_.grid_r[i], Eigen::Vector3d(x, v, w), f, false);
+    const Eigen::Vector3d f = mass * Eigen::Vector3d(x + 2.0 * v_dot + acceleration[i] + g.x(),
+                                                     y_cg - y_ddot + 2.0 * rate[i] + g.y(),
+                                                     -z_ddot + g.z());
+    // Rotational inertia about the cg (the polar inertia less the cg's transfer term): its
+    // angular acceleration and propeller moment, nose-up about the span.
+    const double I_cg = modes_.grid_weight[i] *
+                        (modes_.grid_I_theta[i] - modes_.grid_mass[i] * xI * xI);
+    const double couple = -I_cg * (phi_ddot + 0.5 * std::sin(2.0 * theta));
+    visit(r, Eigen::Vector3d(x, y_cg, z_cg), f, false, couple);
   }
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
     const auto& s = loads[i];
     const Eigen::Index row = static_cast<Eigen::Index>(i);
-    const double ws = modes_.w_slope.row(row).dot(m.q), vs = modes_.v_slope.row(row).dot(m.q);
+    const double ws = modes_.w_slope.row(row).dot(m.q) + modes_.precone;
+    const double vs = modes_.v_slope.row(row).dot(m.q);
     const Eigen::Vector3d u = Eigen::Vector3d(1.0, vs, ws).normalized();
     const Eigen::Vector3d n = Eigen::Vector3d(-ws, 0.0, 1.0).normalized();
     const Eigen::Vector3d t = Eigen::Vector3d(-vs, 1.0, 0.0).normalized();
     const Eigen::Vector3d fa = p.weight * (s.fz * n - s.fx * t + s.fr * u);
-    visit(p.r, Eigen::Vector3d(p.r - shortened(p.r), modes_.v.row(row).dot(m.q),
-                               modes_.w.row(row).dot(m.q)),
-          fa, true);
+    visit(p.r,
+          Eigen::Vector3d(p.r - shortened(p.r), modes_.v.row(row).dot(m.q),
+                          modes_.precone * p.r + modes_.w.row(row).dot(m.q)),
+          fa, true, p.weight * s.moment);
   }
 }
 
 RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
                                             const std::vector<aero::SectionLoads>& loads) const {
-  Eigen::Vector3d force(modes_.inboard_centrifugal, 0.0, 0.0);
+  // The rigid root inboard of the offset adds its centrifugal force. The hub loads are the
+  // rotor's: without the blades' weight (a static load of the aircraft's mass; the blade loads
+  // include it). The sections' couples (pitching moments, rotational inertia) are not in the
+  // hub moments, as for the rigid blade.
+  Eigen::Vector3d force = Eigen::Vector3d(modes_.inboard_centrifugal, 0.0, 0.0);
   Eigen::Vector3d moment = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();
-  for_each_force(m, loads, [&](double, const Eigen::Vector3d& pos, const Eigen::Vector3d& f,
-                               bool aero) {
+  for_each_force(psi, m, loads, [&](double, const Eigen::Vector3d& pos, const Eigen::Vector3d& f,
+                                    bool aero, double) {
     force += f;
     (aero ? aero_moment : moment) += pos.cross(f);
-  });
+  }, false);
   moment += aero_moment;
   return to_shaft_axes(psi, force, moment, aero_moment);
 }
 
 ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
-    double r, const BladeMotion& m, const std::vector<aero::SectionLoads>& loads) const {
+    double r, const BladeMotion& m, const std::vector<aero::SectionLoads>& loads,
+    double psi) const {
   require(r >= modes_.grid_r[0] - 1e-12 && r <= 1.0, "station r/R", r,
           "between the root offset and the tip");
-  // The deflected station: interpolated on the grid.
-  Eigen::Vector3d station = Eigen::Vector3d::Zero();
-  double best = INFINITY;
-  for_each_force(m, loads, [&](double ri, const Eigen::Vector3d& pos, const Eigen::Vector3d&,
-                               bool aero) {
-    if (!aero && std::abs(ri - r) < best) {
-      best = std::abs(ri - r);
-      station = pos;
-    }
-  });
+  // The deflected station (the elastic axis): the nearest grid point.
+  Eigen::Index nearest = 0;
+  for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i)
+    if (std::abs(modes_.grid_r[i] - r) < std::abs(modes_.grid_r[nearest] - r)) nearest = i;
+  Eigen::VectorXd s(modes_.grid_r.size()), s_dot(modes_.grid_r.size());
+  foreshortening(m.q, m.q_dot, s, s_dot);
+  const Eigen::Vector3d station(modes_.grid_r[nearest] - s[nearest],
+                                modes_.grid_v.row(nearest).dot(m.q),
+                                modes_.precone * modes_.grid_r[nearest] +
+                                    modes_.grid_w.row(nearest).dot(m.q));
   StationLoads out;
-  for_each_force(m, loads, [&](double ri, const Eigen::Vector3d& pos, const Eigen::Vector3d& f,
-                               bool) {
+  for_each_force(psi, m, loads, [&](double ri, const Eigen::Vector3d& pos,
+                                    const Eigen::Vector3d& f, bool aero, double couple) {
     if (ri < r) return;
-    // The grid point at the station itself carries half its trapezoidal weight outboard.
-    const double share = std::abs(ri - r) < 1e-12 ? 0.5 : 1.0;
+    // A grid point at the station itself carries half its trapezoidal weight outboard.
+    const double share = !aero && std::abs(ri - r) < 1e-12 ? 0.5 : 1.0;
     const Eigen::Vector3d arm = pos - station, g = share * f;
     out.force += g;
     out.flap_moment += arm.x() * g.z() - arm.z() * g.x();
     out.lag_moment += arm.x() * g.y() - arm.y() * g.x();
-    out.torsion_moment += arm.y() * g.z() - arm.z() * g.y();
+    out.torsion_moment += arm.y() * g.z() - arm.z() * g.y() + share * couple;
   });
-  // The sections' own pitching moments about the elastic axis (aerodynamic centre offset, c_m).
-  for (std::size_t i = 0; i < model_.points.size(); ++i)
-    if (model_.points[i].r >= r) out.torsion_moment += model_.points[i].weight * loads[i].moment;
   return out;
+}
+
+double ElasticBladeComponent::pitch_link_moment(double psi, const BladeMotion& m,
+                                                const std::vector<aero::SectionLoads>& loads) const {
+  if (modes_.pitch_dof >= 0) {
+    const int p = modes_.pitch_dof;
+    return modes_.control_stiffness * m.q[p] + modes_.control_damping * m.q_dot[p];
+  }
+  return station_loads(std::max(modes_.pitch_bearing, modes_.grid_r[0]), m, loads, psi)
+      .torsion_moment;
 }
 
 void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
                                     const Eigen::VectorXd& q_dot, Eigen::VectorXd& g) const {
   g.setZero();
+  const int pitch = modes_.pitch_dof;
+  double bent_blade = 0.0;  // the rigid pitch's moment of the forces on the bent blade
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
     const SectionVelocity v = velocity(static_cast<int>(i), psi, q, q_dot);
@@ -422,14 +433,24 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // (toward lag) against the lead deflection.
     g.noalias() += p.weight * (s.fz * modes_.w.row(row).transpose() -
                                s.fx * modes_.v.row(row).transpose());
-    // Torsion: the section pitching moment about the elastic axis on the twist shapes.
+    // Twist dofs: the section pitching moment about the elastic axis on the twist shapes.
     if (modes_.theta.size()) g.noalias() += (p.weight * s.moment) * modes_.theta.row(row).transpose();
+    // The rigid pitch turns the blade about the (straight) feathering axis: the lift on the
+    // lead-deflected blade and the in-plane force on the flapped one add their moments.
+    if (pitch >= 0 && p.r >= modes_.pitch_bearing)
+      bent_blade += p.weight * (modes_.v.row(row).dot(q) * s.fz -
+                                (modes_.precone * p.r + modes_.w.row(row).dot(q)) * (-s.fx));
   }
   if (modes_.structural_damping.size() == q_dot.size())
     g.noalias() -= modes_.structural_damping.cwiseProduct(q_dot);
-  // Lag damper: the moment C zeta' at the lag hinge, zeta = -v'(e), on each mode's hinge slope.
-  if (modes_.lag_damper > 0)
-    g.noalias() -= (modes_.lag_damper * modes_.lag_root_slope.dot(q_dot)) * modes_.lag_root_slope;
+  if (pitch >= 0) g[pitch] -= modes_.control_damping * q_dot[pitch];
+  // Lag damper: the moment C zeta' at the lag hinge, zeta = -v'(e), on each mode's hinge slope;
+  // limited to +-M_max (relief valve) when a limit is given.
+  if (modes_.lag_damper > 0) {
+    double moment = modes_.lag_damper * modes_.lag_root_slope.dot(q_dot);
+    moment = std::clamp(moment, -modes_.lag_damper_limit, modes_.lag_damper_limit);
+    g.noalias() -= moment * modes_.lag_root_slope;
+  }
   // Coriolis force of the radial shortening rate on the lag deflection (the rigid blade's
   // -2 beta beta' in the lag equation), integrated on the structural grid.
   if (has_lag_motion_) {
@@ -438,6 +459,46 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
       g.noalias() += (2.0 * modes_.grid_weight[i] * modes_.grid_mass[i] * shortening_rate_[i]) *
                      modes_.grid_v.row(i).transpose();
   }
+  // Section inertia on the grid (docs/theory/elastic-blade-pitch.md): precone, gravity, the cg
+  // offset's steady and cyclic terms, and the twist dofs' propeller moment of the commanded
+  // pitch (their parts linear in q are in M and K).
+  const Eigen::Vector3d grav = gravity(psi);
+  const double cyclic = cyclic_pitch(psi);
+  const double chi = controls_.theta0 - modes_.modes_collective + cyclic;
+  const bool twist = modes_.grid_theta.size() > 0 && (pitch >= 0 || modes_.torsion_first >= 0);
+  for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i) {
+    const double wgt = modes_.grid_weight[i], r = modes_.grid_r[i];
+    const double mass = wgt * modes_.grid_mass[i], xI = modes_.grid_cg[i];
+    const double theta_mean = modes_.modes_collective + modes_.grid_twist[i];
+    const double c = std::cos(theta_mean), s = std::sin(theta_mean);
+    // Bending: the preconed blade's centrifugal force normal to it, gravity, and the cg's
+    // centrifugal force and commanded-pitch acceleration.
+    double fw = mass * (grav.z() - modes_.precone * r), fv = mass * grav.y();
+    double fws = 0.0, fvs = 0.0;
+    if (xI != 0.0) {
+      fws = mass * xI * r * std::sin(theta_mean + chi);
+      fw -= mass * xI * c * cyclic;
+      fvs = mass * xI * r * std::cos(theta_mean + chi);
+      fv += mass * xI * (s * cyclic - std::cos(theta_mean + chi));
+    }
+    g.noalias() += fw * modes_.grid_w.row(i).transpose() + fv * modes_.grid_v.row(i).transpose() +
+                   fws * modes_.grid_w_slope.row(i).transpose() +
+                   fvs * modes_.grid_v_slope.row(i).transpose();
+    if (pitch >= 0) {
+      const double v = modes_.grid_v.row(i).dot(q);
+      const double z = modes_.precone * r + modes_.grid_w.row(i).dot(q);
+      bent_blade += mass * (v * grav.z() - z * (v + grav.y()));
+    }
+    if (!twist) continue;
+    const double I = wgt * modes_.grid_I_theta[i];
+    const double phi = modes_.grid_phi.row(i).dot(q);
+    const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
+    double moment = I * (phi + cyclic - 0.5 * std::sin(2.0 * theta));
+    if (xI != 0.0)
+      moment += mass * xI * (s * grav.y() - c * grav.z() + c * r * modes_.precone);
+    g.noalias() += moment * modes_.grid_theta.row(i).transpose();
+  }
+  if (pitch >= 0) g[pitch] += bent_blade;
 }
 
 }  // namespace rotorcraft::rotor

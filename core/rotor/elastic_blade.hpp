@@ -1,21 +1,22 @@
 #pragma once
-// Elastic blade: coupled flap-lag bending in the rotating modes of core/structure/modes.hpp
-// (seed Part I sections 2.2 and 2.3; issue 6 groundwork: bending only, no torsion, pitch or
-// hub degrees of freedom yet). Degrees of freedom: the modal amplitudes q_k (tip deflection / R
-// of mode k). With the rotating modes the structural and centrifugal terms are diagonal:
-//     M_k (q_k'' + nu_k^2 q_k) = int (w_k F_z - v_k F_x + 2 m s' v_k) dr - C v_k'(e) zeta'
-// (d/dpsi, seed units; the last term the linear lag damper of a lag hinge, zeta = -v'(e))
-// nu_k = omega_k / Omega, M_k = int m (w_k^2 + v_k^2) dr / (rho R^3) (the generalised mass in
-// the rigid blade's inertia unit rho R^5 / R^2), w_k, v_k the mode's flap (up) and lag (lead)
-// deflections per unit q_k, F_z the section lift-direction force and F_x the drag-direction one
-// of aero::section_loads. Section velocities to lowest order in the motion, as the rigid blade's
-// with (r - e) beta -> w(r) and -(r - e) zeta -> v(r):
-//     u_T = r + mu_x sin psi + v',   u_P = lambda + w' + mu_x cos psi dw/dr,
-//     theta = theta_0 + theta_tw + theta_1c cos psi + theta_1s sin psi - tan(delta3) dw/dr(e).
-// s' = int_e^r (w' w_dot' + v' v_dot') dr is the rate of radial shortening; 2 m s' the Coriolis
-// force it produces in the lead direction (the rigid blade's -2 beta beta' in its lag equation).
-// Not yet (docs/theory/blade-modes.md): torsion, the pitch and gimbal / teeter degrees of
-// freedom, the other second-order terms of the seed's equations, gravity and the lag damper.
+// Elastic blade (seed Part I sections 2.2 and 2.3; derivation in docs/theory/blade-modes.md and
+// docs/theory/elastic-blade-pitch.md). Degrees of freedom: the hub rotation of a gimballed or
+// teetering hub, the rotating coupled flap-lag bending modes q_k (tip deflection / R), the rigid
+// pitch p_d of a flexible control system (p_0 = p_r + p_d) and the nonrotating torsion modes
+// p_j (tip rotation, rad). The equations, with d/dpsi, seed units (rho, Omega, R):
+//     M q'' + K q = g(psi, q, q')
+// M and K: the modes' generalised masses and stiffnesses (diagonal for the bending modes), the
+// hub rotation's couplings, the twist block (polar inertia and propeller moment, the control
+// stiffness), the inertial and centrifugal couplings of the chordwise cg offset x_I, and the
+// commanded pitch's acceleration through the kinematic pitch-bending couplings K_Pi. g: the
+// aerodynamic forces and moments, the Coriolis force of radial shortening, the structural and
+// control damping, the lag damper (linear, or force-limited), gravity, precone, the propeller
+// moment of the commanded pitch and the bent blade's moment about the feathering axis.
+// Section velocities to lowest order in the motion, as the rigid blade's with (r - e) beta ->
+// w(r) and -(r - e) zeta -> v(r):
+//     u_T = r + mu_x sin psi + v',   u_P = lambda + w' + mu_x cos psi (beta_p + dw/dr),
+//     theta = theta_0 + theta_tw + theta_1c cos psi + theta_1s sin psi - sum K_Pi q_i + p_d
+//             + sum theta_j p_j.
 #include <Eigen/Core>
 #include <vector>
 
@@ -58,6 +59,28 @@ struct ModalBlade {
   // its polar inertia chordwise). theta: (points, all degrees of freedom), zero for the others.
   int torsion_first = -1;
   Eigen::MatrixXd theta;
+  // Rigid pitch p_d about the feathering axis (shape 1 outboard of the pitch bearing), present
+  // when the control system is flexible: restoring moment K_theta p_d + C_theta p_d', as
+  // control_stiffness = K_theta / (rho R^5 Omega^2), control_damping = C_theta / (rho R^5 Omega).
+  int pitch_dof = -1;
+  double control_stiffness = 0, control_damping = 0;
+  double pitch_bearing = 0;        // r_FA / R
+  // Kinematic pitch-bending coupling: the commanded pitch has -pitch_coupling . q (K_Pi; the
+  // default tan(delta3) times each mode's flap root slope, seed p_r). One entry per dof.
+  Eigen::VectorXd pitch_coupling;
+  // Section properties on the structural grid: polar inertia I_theta / (rho R^4) (zero when not
+  // given), cg offset x_I / R (aft of the elastic axis), built-in twist, and the twist shapes of
+  // every dof there: grid_phi = theta_a - K_Pa (outboard of the pitch bearing), the pitch change
+  // per unit q_a.
+  Eigen::VectorXd grid_I_theta, grid_cg, grid_twist;
+  Eigen::MatrixXd grid_theta, grid_phi;
+  double modes_collective = 0;     // rad: the collective of the modes (the cg couplings' pitch)
+  // Root geometry and loads options, set by the caller (RotorSolver from the case):
+  double precone = 0;              // rad, the blade coned up from the centre of rotation
+  double gravity = 0;              // g / (Omega^2 R); 0: no gravity
+  // Lag damper moment limit M_max / (rho Omega^2 R^5): the damper moment is C zeta' up to it,
+  // then M_max (a relief valve); infinite: linear.
+  double lag_damper_limit = INFINITY;
 };
 
 // Adds the hub rotation of a gimballed or teetering hub to cantilevered modes (see ModalBlade).
@@ -70,9 +93,27 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
                        structure::BendingModeOptions options, int count,
                        const std::vector<int>& keep = {});
 
-// Appends the first `count` torsion modes (TorsionModeOptions; needs the polar inertia).
-void add_torsion(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
-                 structure::TorsionModeOptions options, int count);
+// The twist degrees of freedom and couplings (elastic_twist.cpp): the rigid pitch when
+// `options.control_stiffness` >= 0 (with `control_damping`, N m s/rad), then the first `count`
+// torsion modes cantilevered at the pitch bearing (options.offset); `pitch_coupling`: K_Pi added
+// to tan(delta3) times each bending mode's root slope (one per bending mode, or empty). Needs
+// the polar inertia for any twist dof. Then assembles the full mass and stiffness matrices.
+struct TwistOptions {
+  structure::TorsionModeOptions torsion;  // offset, control_stiffness (< 0: rigid), basis
+  int count = 0;
+  double control_damping = 0;             // N m s/rad
+  std::vector<double> pitch_coupling;     // K_Pi per bending mode
+  bool polar_inertia_given = true;
+};
+void add_twist(ModalBlade& b, const RotorModel& model, const structure::BladeStructure& blade,
+               const TwistOptions& options);
+
+// The full mass and stiffness matrices with the pitch-bending couplings: the commanded pitch's
+// kinematic part -K_P . q in the twist dofs' inertia and propeller moment, and the chordwise cg
+// offset's inertial and centrifugal couplings of bending and twist. Fills the defaults of the
+// coupling fields b leaves empty (pitch_coupling = tan(delta3) root_slope, no twist, no cg).
+void assemble_couplings(ModalBlade& b, const RotorModel& model, Eigen::MatrixXd& M,
+                        Eigen::MatrixXd& K);
 
 class ElasticBladeComponent : public BladeComponent {
  public:
@@ -88,6 +129,7 @@ class ElasticBladeComponent : public BladeComponent {
   const Eigen::MatrixXd& mass() const override { return M_; }
   const Eigen::MatrixXd& stiffness() const override { return K_; }
   const Eigen::MatrixXd& damping_estimate() const override { return C_; }
+  const Eigen::MatrixXd* stiffness_estimate() const override { return S_.size() ? &S_ : nullptr; }
   void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                Eigen::VectorXd& g) const override;
   bool harmonic_allowed(int dof, int n) const override;
@@ -106,6 +148,14 @@ class ElasticBladeComponent : public BladeComponent {
   // gives the rigid blade's thrust; the blade inboard of the offset adds its centrifugal force.
   RootLoads root_loads(double psi, const BladeMotion& m,
                        const std::vector<aero::SectionLoads>& loads) const override;
+  double flap_offset() const override { return modes_.precone; }
+
+  // The moment about the feathering axis at the pitch bearing that the control system reacts
+  // (pitch-link moment, nose-up positive, / (rho Omega^2 R^5)): with a flexible control system
+  // the restoring moment K_theta p_d + C_theta p_d'; with a rigid one, by force integration (the
+  // station torsion moment at the bearing).
+  double pitch_link_moment(double psi, const BladeMotion& m,
+                           const std::vector<aero::SectionLoads>& loads) const;
   Eigen::VectorXd flap_combination() const override;
 
   // Loads at the blade section at r / R (>= the root offset) by force integration: the
@@ -120,7 +170,8 @@ class ElasticBladeComponent : public BladeComponent {
     double flap_moment = 0, lag_moment = 0, torsion_moment = 0;
   };
   StationLoads station_loads(double r, const BladeMotion& m,
-                             const std::vector<aero::SectionLoads>& loads) const;
+                             const std::vector<aero::SectionLoads>& loads,
+                             double psi = 0.0) const;
 
   // Velocities at radial point i for modal amplitudes q and rates q_dot.
   SectionVelocity velocity(int i, double psi, const Eigen::VectorXd& q,
@@ -128,11 +179,19 @@ class ElasticBladeComponent : public BladeComponent {
   const ModalBlade& modes() const { return modes_; }
 
  private:
-  // Calls visit(r, position, force, aerodynamic) for every force on the blade: the inertial
-  // forces on the structural grid, then the aerodynamic forces at the model's points.
+  // Calls visit(r, position, force, aerodynamic, couple) for every force on the blade: the
+  // inertial forces on the structural grid (at the sections' cg, with gravity; couple: the
+  // sections' rotational inertia about their cg, nose-up about the span), then the aerodynamic
+  // forces at the model's points (couple: the section pitching moment).
   template <class Visit>
-  void for_each_force(const BladeMotion& m, const std::vector<aero::SectionLoads>& loads,
-                      Visit&& visit) const;
+  void for_each_force(double psi, const BladeMotion& m,
+                      const std::vector<aero::SectionLoads>& loads, Visit&& visit,
+                      bool weight = true) const;
+  // The commanded pitch at azimuth psi outboard of the bearing without the kinematic coupling:
+  // theta_0 + theta_1c cos psi + theta_1s sin psi (the twist is added per section).
+  double cyclic_pitch(double psi) const;
+  // Gravity in the rotating frame (radial, lead, up) / (Omega^2 R) at azimuth psi.
+  Eigen::Vector3d gravity(double psi) const;
   // Radial shortening of the deflected blade on the grid and its rate (per unit psi).
   void foreshortening(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot, Eigen::VectorXd& s,
                       Eigen::VectorXd& s_dot, const Eigen::VectorXd* q_ddot = nullptr,
@@ -147,6 +206,7 @@ class ElasticBladeComponent : public BladeComponent {
   ControlAngles controls_;
   InflowField inflow_;
   Eigen::MatrixXd M_, K_, C_;
+  Eigen::MatrixXd S_;  // aerodynamic spring estimate: the lift of the twist dofs on bending
 };
 
 }  // namespace rotorcraft::rotor

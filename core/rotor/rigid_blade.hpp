@@ -39,6 +39,7 @@ class RigidBladeComponent : public BladeComponent {
   const ControlAngles& controls() const override { return controls_; }
   const RotorModel& model() const { return model_; }
   Eigen::VectorXd flap_combination() const override;
+  double flap_offset() const override { return beta_offset_; }
 
   int dof_count() const override { return model_.has_lag ? 2 : 1; }
   const Eigen::MatrixXd& mass() const override { return M_; }

@@ -17,6 +17,10 @@ class DynamicComponent {
   virtual const Eigen::MatrixXd& mass() const = 0;
   virtual const Eigen::MatrixXd& stiffness() const = 0;
   virtual const Eigen::MatrixXd& damping_estimate() const = 0;
+  // Optional constant estimate S of the aerodynamic spring forces (seed Part II section 2.1:
+  // H_n includes "an estimate of the aerodynamic damping and spring forces"), added to both
+  // sides like C; nullptr: none. It changes the iteration, not the converged solution.
+  virtual const Eigen::MatrixXd* stiffness_estimate() const { return nullptr; }
   // g(q', q, psi). Must not allocate (called J times per revolution).
   virtual void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                        Eigen::VectorXd& g) const = 0;

@@ -30,13 +30,15 @@ HarmonicBalance::HarmonicBalance(const DynamicComponent& component,
   const Eigen::MatrixXd& M = component.mass();
   const Eigen::MatrixXd& K = component.stiffness();
   const Eigen::MatrixXd& C = component.damping_estimate();
+  const Eigen::MatrixXd* S = component.stiffness_estimate();
+  const Eigen::MatrixXd KS = S ? Eigen::MatrixXd(K + *S) : K;
   K_n_.resize(L_ + 1);
   H_inv_.resize(L_ + 1);
   for (int n = 0; n <= L_; ++n) {
     K_n_[n] = smoothing_factor(n, J_);
     // H_n = K - n^2 M + i n K_n C, C multiplied by K_n for consistency with the Fourier
     // analysis of C q' inside F (seed).
-    Eigen::MatrixXcd H = (K - double(n * n) * M).cast<cd>() + cd(0.0, n * K_n_[n]) * C.cast<cd>();
+    Eigen::MatrixXcd H = (KS - double(n * n) * M).cast<cd>() + cd(0.0, n * K_n_[n]) * C.cast<cd>();
     // Disallowed harmonics: decouple the row and column, then zero them in the inverse.
     std::vector<bool> allowed(n_);
     for (int d = 0; d < n_; ++d) {
@@ -103,6 +105,7 @@ void HarmonicBalance::set_state(const Harmonics& beta, const Eigen::MatrixXd& la
 HarmonicBalanceResult HarmonicBalance::solve(const Monitor& monitor) {
   HarmonicBalanceResult result;
   const Eigen::MatrixXd& C = component_.damping_estimate();
+  const Eigen::MatrixXd* S = component_.stiffness_estimate();
   Eigen::VectorXd q(n_), qd(n_), qdd(n_), g(n_), F(n_), dF(n_);
   Eigen::VectorXcd dFc(n_), scaled(n_);
   Eigen::MatrixXd prev(n_, J_), curr(n_, J_);
@@ -122,6 +125,7 @@ HarmonicBalanceResult HarmonicBalance::solve(const Monitor& monitor) {
       evaluate(azimuth(j), q, qd, qdd);
       component_.forcing(azimuth(j), q, qd, g);
       F_last_.col(j) = g + C * qd;
+      if (S) F_last_.col(j).noalias() += *S * q;
     }
     for (int n = 0; n <= L_; ++n) {
       Eigen::VectorXcd Fn = Eigen::VectorXcd::Zero(n_);
@@ -135,6 +139,7 @@ HarmonicBalanceResult HarmonicBalance::solve(const Monitor& monitor) {
       evaluate(psi, q, qd, qdd);
       component_.forcing(psi, q, qd, g);
       F.noalias() = C * qd;
+      if (S) F.noalias() += *S * q;
       F += g;
       dF = F - F_last_.col(j);
       F_last_.col(j) = F;

@@ -136,6 +136,7 @@ RotorSolution RotorSolver::solution() const {
     for (auto* x : {&b.shear_radial, &b.shear_inplane, &b.shear_vertical, &b.flap_moment,
                     &b.lag_moment, &b.torsion_moment})
       x->resize(S, J);
+    b.pitch_link_moment.resize(J);
     const double force_unit = m.density * m.tip_speed * m.tip_speed * m.radius * m.radius;
     const double moment_unit = force_unit * m.radius;
     Eigen::VectorXd q(n), qd(n), qdd(n);
@@ -144,7 +145,7 @@ RotorSolution RotorSolver::solution() const {
       const auto motion = blade_->motion(q, qd, qdd);
       blade_->sections(s.psi[j], motion, sec);
       for (int k = 0; k < S; ++k) {
-        const auto l = elastic->station_loads(b.r[k], motion, sec);
+        const auto l = elastic->station_loads(b.r[k], motion, sec, s.psi[j]);
         b.shear_radial(k, j) = force_unit * l.force.x();
         b.shear_inplane(k, j) = force_unit * l.force.y();
         b.shear_vertical(k, j) = force_unit * l.force.z();
@@ -152,6 +153,7 @@ RotorSolution RotorSolver::solution() const {
         b.lag_moment(k, j) = moment_unit * l.lag_moment;
         b.torsion_moment(k, j) = moment_unit * l.torsion_moment;
       }
+      b.pitch_link_moment[j] = moment_unit * elastic->pitch_link_moment(s.psi[j], motion, sec);
     }
   }
 

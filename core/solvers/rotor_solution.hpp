@@ -40,6 +40,10 @@ struct BladeLoads {
   Eigen::VectorXd r;
   Eigen::MatrixXd shear_radial, shear_inplane, shear_vertical;
   Eigen::MatrixXd flap_moment, lag_moment, torsion_moment;
+  // N m over azimuth: the moment about the feathering axis the control system reacts (nose-up
+  // positive): K_theta p_d + C_theta p_d' with a flexible control system, else by force
+  // integration at the pitch bearing.
+  Eigen::VectorXd pitch_link_moment;
 };
 
 struct Power {

@@ -19,17 +19,26 @@ RotorSolver::RotorSolver(const io::Case& c) : case_(c) {
   if (c.rotor.blade.structure.given()) {
     // Elastic blade: the rotating modes at the case's rotor speed and initial collective (the
     // seed computes them once, for the collective and twist given).
-    require(c.rotor.hub.precone_deg == 0.0, "rotor.hub.precone_deg", c.rotor.hub.precone_deg,
-            "0 with an elastic blade (rotor.blade.structure): precone is not in the elastic "
-            "blade's kinematics yet");
     const structure::BladeStructure b = structure::blade_structure(case_);
     const auto& mi = case_.rotor.blade.modes;
     const double collective =
         (io::is_set(mi.collective_deg) ? mi.collective_deg : case_.controls.collective_deg) * deg;
     const auto o = structure::bending_options(case_, collective);
     rotor::ModalBlade modes = rotor::modal_blade(*model_, b, o, case_.rotor.blade.modes.bending);
-    rotor::add_torsion(modes, *model_, b, structure::torsion_options(case_),
-                       case_.rotor.blade.modes.torsion);
+    rotor::TwistOptions twist;
+    twist.torsion = structure::torsion_options(case_);
+    twist.count = mi.torsion;
+    twist.control_damping = case_.rotor.hub.control_damping;
+    twist.pitch_coupling = mi.pitch_coupling;
+    twist.polar_inertia_given = !case_.rotor.blade.structure.polar_inertia.empty();
+    rotor::add_twist(modes, *model_, b, twist);
+    modes.precone = model_->precone;
+    modes.gravity = mi.gravity ? model_->gravity / (model_->omega * model_->omega * model_->radius)
+                               : 0.0;
+    if (io::is_set(case_.rotor.hub.lag_damper_limit))
+      modes.lag_damper_limit = case_.rotor.hub.lag_damper_limit /
+                               (model_->density * std::pow(model_->omega * model_->radius, 2) *
+                                std::pow(model_->radius, 3));
     blade_ = std::make_unique<rotor::ElasticBladeComponent>(*model_, std::move(modes));
   } else {
     blade_ = std::make_unique<rotor::RigidBladeComponent>(*model_);
@@ -67,6 +76,7 @@ rotor::FlightCondition RotorSolver::flight(double alpha) const {
   rotor::FlightCondition f;
   f.mu_x = mu * std::cos(alpha) + lc * std::sin(alpha);
   f.mu_z = -mu * std::sin(alpha) + lc * std::cos(alpha);
+  f.shaft_angle = alpha;
   return f;
 }
 
@@ -130,10 +140,7 @@ MeanLoads RotorSolver::compute_mean_loads() const {
   // Flap harmonics of beta = c . q (the rigid blade's flap degree of freedom, or the elastic
   // blade's tip deflection over its arm).
   const Eigen::VectorXcd b = hb_->coefficients().transpose() * blade_->flap_combination();
-  const double offset =
-      (model_->hub_type == io::HubType::gimballed || model_->hub_type == io::HubType::teetering)
-          ? model_->precone
-          : 0.0;
+  const double offset = blade_->flap_offset();
   L.beta0 = b(0).real() + offset;
   L.beta1c = 2.0 * b(1).real();
   L.beta1s = -2.0 * b(1).imag();

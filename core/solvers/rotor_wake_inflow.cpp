@@ -186,10 +186,7 @@ std::vector<double> RotorSolver::flap_angles() const {
   // (gimballed and teetering hubs carry the precone as an offset, as in compute_mean_loads).
   const int J = hb_->azimuth_steps();
   const int n = blade_->dof_count();
-  const double offset =
-      (model_->hub_type == io::HubType::gimballed || model_->hub_type == io::HubType::teetering)
-          ? model_->precone
-          : 0.0;
+  const double offset = blade_->flap_offset();
   Eigen::VectorXd q(n), qd(n), qdd(n);
   std::vector<double> beta(J);
   const Eigen::VectorXd c = blade_->flap_combination();

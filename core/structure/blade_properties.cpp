@@ -15,7 +15,8 @@ const std::vector<double>& field(const SectionTable& t, int which) {
     case 2: return t.EI_lag;
     case 3: return t.GJ;
     case 4: return t.I_theta;
-    default: return t.twist;
+    case 5: return t.twist;
+    default: return t.cg;
   }
 }
 
@@ -32,8 +33,9 @@ SectionAt section_at(const SectionTable& t, double r, bool outboard) {
     i = std::clamp<std::size_t>(k == 0 ? 0 : k - 1, 0, n - 2);
     while (i + 1 < n - 1 && t.r[i + 1] == t.r[i]) ++i;  // skip zero-length segments
   }
-  double v[6];
-  for (int f = 0; f < 6; ++f) {
+  const int fields = t.cg.empty() ? 6 : 7;
+  double v[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (int f = 0; f < fields; ++f) {
     const auto& y = field(t, f);
     if (n == 1) {
       v[f] = y[0];
@@ -43,7 +45,7 @@ SectionAt section_at(const SectionTable& t, double r, bool outboard) {
     const double s = r1 > r0 ? std::clamp((r - r0) / (r1 - r0), 0.0, 1.0) : 0.0;
     v[f] = y[i] + s * (y[i + 1] - y[i]);
   }
-  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+  return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
 }
 
 void validate(const BladeStructure& b, const std::string& key) {
@@ -54,6 +56,8 @@ void validate(const BladeStructure& b, const std::string& key) {
   for (int f = 0; f < 6; ++f)
     require(field(t, f).size() == t.r.size(), key + "." + names[f], field(t, f).size(),
             "one value per station (" + std::to_string(t.r.size()) + ")");
+  require(t.cg.empty() || t.cg.size() == t.r.size(), key + ".cg_offset", t.cg.size(),
+          "one value per station (" + std::to_string(t.r.size()) + ")");
   for (std::size_t i = 0; i < t.r.size(); ++i) {
     const std::string at = "[" + std::to_string(i) + "]";
     require(std::isfinite(t.r[i]) && t.r[i] >= 0, key + ".r" + at, t.r[i], "a radius >= 0 m");
@@ -66,6 +70,15 @@ void validate(const BladeStructure& b, const std::string& key) {
       require(std::isfinite(field(t, f)[i]) && field(t, f)[i] > 0, key + "." + names[f] + at,
               field(t, f)[i], "must be > 0");
     require(std::isfinite(t.twist[i]), key + ".twist" + at, t.twist[i], "a finite angle");
+    if (!t.cg.empty()) {
+      require(std::isfinite(t.cg[i]), key + ".cg_offset" + at, t.cg[i], "a finite offset (m)");
+      // The polar inertia about the elastic axis includes the cg's transfer term.
+      require(t.I_theta[i] >= t.mass[i] * t.cg[i] * t.cg[i] * (1 - 1e-12),
+              key + ".polar_inertia" + at, t.I_theta[i],
+              ">= mass_per_length * cg_offset^2 = " +
+                  std::to_string(t.mass[i] * t.cg[i] * t.cg[i]) +
+                  " kg m (the inertia about the elastic axis includes the cg offset)");
+    }
   }
   require(t.r.size() == 1 || t.r.back() >= b.radius * (1 - 1e-12), key + ".r", t.r.back(),
           "the table must reach the rotor radius " + std::to_string(b.radius) + " m");

@@ -17,6 +17,8 @@ struct SectionTable {
   std::vector<double> GJ;            // N m^2
   std::vector<double> I_theta;       // kg m, polar mass moment of inertia per length
   std::vector<double> twist;         // rad, elastic-axis twist (pitch = collective + twist)
+  std::vector<double> cg;            // m, centre of gravity aft of the elastic axis (optional:
+                                     // empty = on the axis)
 };
 
 // The blade: section table, rotor radius R (m; the table must reach it) and structural damping.
@@ -30,6 +32,7 @@ struct BladeStructure {
 // outboard value when `outboard` (the default for a query exactly at a step), else inboard.
 struct SectionAt {
   double mass, EI_flap, EI_lag, GJ, I_theta, twist;
+  double cg = 0;
 };
 SectionAt section_at(const SectionTable& t, double r, bool outboard = true);
 

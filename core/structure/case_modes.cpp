@@ -36,7 +36,10 @@ BladeStructure blade_structure(const io::Case& c) {
     b.sections.GJ.push_back(s.GJ[i]);
     // Without polar inertia the torsion modes are not available; a placeholder keeps the table
     // valid for bending (case_modes does not compute torsion then).
-    b.sections.I_theta.push_back(s.polar_inertia.empty() ? 1.0 : s.polar_inertia[i]);
+    const double cg = s.cg_offset.empty() ? 0.0 : s.cg_offset[i];
+    b.sections.I_theta.push_back(s.polar_inertia.empty() ? 1.0 + s.mass_per_length[i] * cg * cg
+                                                         : s.polar_inertia[i]);
+    if (!s.cg_offset.empty()) b.sections.cg.push_back(cg);
     const double twist_deg = bl.twist_is_linear ? bl.twist_deg(0.0) * x : bl.twist_deg(x);
     b.sections.twist.push_back(twist_deg * deg);
   }

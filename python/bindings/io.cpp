@@ -68,7 +68,9 @@ void bind_io(py::module_& m) {
       .def_readwrite("flap_frequency_per_rev", &Hub::flap_frequency_per_rev)
       .def_readwrite("lag_frequency_per_rev", &Hub::lag_frequency_per_rev)
       .def_readwrite("pitch_bearing_over_R", &Hub::pitch_bearing_over_R)
-      .def_readwrite("control_stiffness", &Hub::control_stiffness);
+      .def_readwrite("control_stiffness", &Hub::control_stiffness)
+      .def_readwrite("control_damping", &Hub::control_damping)
+      .def_readwrite("lag_damper_limit", &Hub::lag_damper_limit);
 
   py::class_<BladeStructureInput>(m, "BladeStructureInput")
       .def(py::init<>())
@@ -87,7 +89,9 @@ void bind_io(py::module_& m) {
       .def_readwrite("bending", &ModesInput::bending)
       .def_readwrite("torsion", &ModesInput::torsion)
       .def_readwrite("basis_functions", &ModesInput::basis_functions)
-      .def_readwrite("collective_deg", &ModesInput::collective_deg);
+      .def_readwrite("collective_deg", &ModesInput::collective_deg)
+      .def_readwrite("pitch_coupling", &ModesInput::pitch_coupling)
+      .def_readwrite("gravity", &ModesInput::gravity);
 
   py::class_<AirfoilStation>(m, "AirfoilStation")
       .def(py::init<>())

@@ -91,7 +91,8 @@ void bind_solvers(py::module_& m) {
       .def_readonly("shear_vertical", &BladeLoads::shear_vertical)
       .def_readonly("flap_moment", &BladeLoads::flap_moment)
       .def_readonly("lag_moment", &BladeLoads::lag_moment)
-      .def_readonly("torsion_moment", &BladeLoads::torsion_moment);
+      .def_readonly("torsion_moment", &BladeLoads::torsion_moment)
+      .def_readonly("pitch_link_moment", &BladeLoads::pitch_link_moment);
   py::class_<RotorSolution> s(m, "RotorSolution");
 #define RC_FIELD(name) s.def_readonly(#name, &RotorSolution::name)
   RC_FIELD(r); RC_FIELD(psi); RC_FIELD(blades); RC_FIELD(sigma); RC_FIELD(lock_number);

@@ -597,6 +597,12 @@ SCHEMA = Section(
                         "control_stiffness": Number(
                             unit="N m/rad", nullable=True,
                             doc="control-system torsional stiffness (default: rigid)"),
+                        "control_damping": Number(
+                            unit="N m s/rad",
+                            doc="control-system damping (with control_stiffness)"),
+                        "lag_damper_limit": Number(
+                            unit="N m", nullable=True,
+                            doc="lag damper moment limit (relief; default: linear)"),
                     },
                 ),
                 "blade": Section(
@@ -683,6 +689,11 @@ SCHEMA = Section(
                                 "collective_deg": Number(
                                     nullable=True, unit="deg",
                                     doc="collective of the modes (default: controls)"),
+                                "pitch_coupling": NumberList(
+                                    doc="kinematic pitch-bending couplings K_Pi, one per "
+                                        "bending mode"),
+                                "gravity": Boolean(doc="the blades' weight in the elastic "
+                                                       "blade's equations and loads"),
                             },
                         ),
                     },

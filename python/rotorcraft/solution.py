@@ -144,7 +144,11 @@ class BladeLoads:
     """Loads of the elastic blade by force integration (reference blade, rotating frame), SI:
     shears in N (radial, in plane toward the rotation, vertical) and moments in N m (flap:
     tip-up bending positive; lag: lead bending positive; torsion: nose-up positive), each
-    (len(r_over_R), len(psi_deg)). Present only when the case has rotor.blade.structure."""
+    (len(r_over_R), len(psi_deg)). ``pitch_link_moment`` (N m, len(psi_deg)): the moment about
+    the feathering axis the control system reacts, nose-up positive (K_theta p_d + C_theta p_d'
+    with rotor.hub.control_stiffness, else by force integration at the pitch bearing); its
+    ``pitch_link_mean()`` and ``pitch_link_oscillatory()``. Present only when the case has
+    rotor.blade.structure."""
 
     r_over_R: np.ndarray
     psi_deg: np.ndarray
@@ -154,6 +158,16 @@ class BladeLoads:
     flap_moment: np.ndarray
     lag_moment: np.ndarray
     torsion_moment: np.ndarray
+    pitch_link_moment: np.ndarray
+
+    def pitch_link_mean(self) -> float:
+        """Mean pitch-link moment over the revolution (N m)."""
+        return float(self.pitch_link_moment.mean())
+
+    def pitch_link_oscillatory(self) -> float:
+        """Half peak-to-peak pitch-link moment (N m)."""
+        x = self.pitch_link_moment
+        return float(0.5 * (x.max() - x.min()))
 
     def _load(self, name: str) -> np.ndarray:
         if name not in BLADE_LOAD_NAMES:
@@ -483,6 +497,7 @@ class Solution:
         if not b.present:
             return None
         return BladeLoads(r_over_R=_array(b.r), psi_deg=_psi_deg(self.core),
+                          pitch_link_moment=_array(b.pitch_link_moment),
                           **{k: _array(getattr(b, k)) for k in BLADE_LOAD_NAMES})
 
     @property

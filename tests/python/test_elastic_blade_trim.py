@@ -35,7 +35,8 @@ def case(elastic: bool, modes: int = 1, hub: str = "articulated", EI: float = 20
         c["rotor"]["blade"]["structure"] = {
             "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [EI, EI],
             "EI_lag": [100 * EI, 100 * EI], "GJ": [50.0, 50.0]}
-        c["rotor"]["blade"]["modes"] = {"bending": modes, "torsion": 0}
+        # Without the weight: the rigid blade has none (its inertia may come from a Lock number).
+        c["rotor"]["blade"]["modes"] = {"bending": modes, "torsion": 0, "gravity": False}
     return c
 
 
