@@ -397,8 +397,10 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
   for_each_force(psi, m, loads, [&](double ri, const Eigen::Vector3d& pos,
                                     const Eigen::Vector3d& f, bool aero, double couple) {
     if (ri < r) return;
-    // A grid point at the station itself carries half its trapezoidal weight outboard.
-    const double share = !aero && std::abs(ri - r) < 1e-12 ? 0.5 : 1.0;
+    // An interior grid point at the station itself carries half its trapezoidal weight
+    // outboard (the root point's half weight lies all outboard).
+    const double share =
+        !aero && std::abs(ri - r) < 1e-12 && ri > modes_.grid_r[0] + 1e-12 ? 0.5 : 1.0;
     const Eigen::Vector3d arm = pos - station, g = share * f;
     out.force += g;
     out.flap_moment += arm.x() * g.z() - arm.z() * g.x();

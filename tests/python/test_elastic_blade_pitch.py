@@ -1,0 +1,179 @@
+"""Elastic blade: rigid pitch and control-system flexibility, kinematic pitch-bending coupling,
+precone, gravity and the pitch-link moment (issue 6; seed Part I section 2.2, Part II 2.2;
+docs/theory/elastic-blade-pitch.md).
+
+Cases: the embedded hingeless rotor (R = 4.9 m, so that a missing factor of R in a
+normalisation shows) at mu = 0.2, fixed controls, and the model rotor's centrally hinged blade.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import pytest
+import rotorcraft as rc
+
+
+def hingeless(**hub) -> dict:
+    c = rc.examples.load("hingeless_blade")
+    c["operating"]["advance_ratio"] = 0.2
+    c["rotor"]["hub"].update(hub)
+    return c
+
+
+def solve(c: dict) -> rc.Solution:
+    s = rc.solve(c)
+    assert s.converged, s.info.message
+    return s
+
+
+@pytest.fixture(scope="module")
+def rigid_control():
+    return solve(hingeless())
+
+
+def test_stiff_control_system_is_the_rigid_limit(rigid_control):
+    # p0 = p_r + p_d with K_theta -> infinity: p_d -> 0 and the solution is the rigid control
+    # system's (seed: "for a rigid control system the rigid pitch equation reduces to p0 = p_r").
+    # K_theta = 1e9 N m/rad against a propeller stiffness I_f Omega^2 ~ 1e3: 1e-6 relative.
+    s = solve(hingeless(control_stiffness=1e9))
+    a, b = rigid_control.summary(), s.summary()
+    for key in ("CT_over_sigma", "CP_over_sigma", "beta0_deg", "beta1c_deg", "beta1s_deg"):
+        assert b[key] == pytest.approx(a[key], rel=1e-5, abs=1e-6), key
+    # The pitch-link moment: restoring moment K p_d against the force integration about the
+    # feathering axis of the rigid case. Measured 0.9 % apart in the mean: the rigid pitch's
+    # generalised force omits the deflected-section tilts and the bent blade's inertial terms
+    # of second order (docs/theory/elastic-blade-pitch.md); 2 % allowed.
+    la, lb = rigid_control.blade_loads, s.blade_loads
+    assert lb.pitch_link_mean() == pytest.approx(la.pitch_link_mean(), rel=0.02)
+    assert lb.pitch_link_oscillatory() == pytest.approx(la.pitch_link_oscillatory(), rel=0.05)
+    # Rigid control: the pitch-link moment is the station torsion moment at the bearing.
+    np.testing.assert_allclose(la.pitch_link_moment, la.torsion_moment[0], rtol=1e-12)
+
+
+def test_pitch_link_moment_in_hover_balances_the_propeller_moment():
+    # Hover, rigid pitch only (no elastic torsion): the static equilibrium about the feathering
+    # axis. The restoring moment K_theta p_d (from the solved dof) equals the moment of every
+    # force on the blade about the axis by force integration (the station torsion moment at the
+    # bearing, evaluated with the same motion): the modal pitch equation is checked against an
+    # independent sum of the forces in N m. 0.5 %: the two quadratures (aerodynamic points and
+    # the 101-point grid) and the section tilts.
+    c = hingeless(control_stiffness=2.0e4)
+    c["operating"]["advance_ratio"] = 0.0
+    c["rotor"]["blade"]["modes"]["torsion"] = 0
+    s = solve(c)
+    b = s.blade_loads
+    restoring = b.pitch_link_mean()
+    by_forces = b.mean("torsion_moment")[0]
+    assert restoring == pytest.approx(by_forces, rel=5e-3)
+    # Its size: the nose-down propeller moment of the pitched blade, -Omega^2 int I_theta
+    # sin(theta) cos(theta) dr, is the largest part; the pitch deflection is p_d = M / K_theta.
+    R, omega = 4.9, 425.0 * 2 * math.pi / 60
+    r = np.linspace(0.05, 1.0, 2001) * R
+    inertia = np.where(r < 0.1 * R, 0.25, 0.1)
+    theta = np.radians(8.0 - 8.0 * r / R) + restoring / 2.0e4
+    propeller = -omega**2 * np.trapezoid(inertia * np.sin(theta) * np.cos(theta), r)
+    assert restoring == pytest.approx(propeller, rel=0.15)
+    assert restoring < 0
+
+
+def test_flexible_control_system_reduces_the_pitch_and_the_thrust(rigid_control):
+    # The nose-down propeller moment twists a soft control system nose down: less thrust.
+    s = solve(hingeless(control_stiffness=2.0e4, control_damping=20.0))
+    assert s.summary()["CT_over_sigma"] < 0.95 * rigid_control.summary()["CT_over_sigma"]
+    assert s.blade_loads.pitch_link_mean() < 0
+
+
+def test_precone_is_absorbed_by_a_hinged_blade():
+    # A centrally hinged blade (one rigid flap mode) finds its own coning: the precone only moves
+    # the reference of the mode, beta = beta_p + q. Same flapping to 5e-4 deg and power to 1e-5:
+    # the precone's centrifugal force is summed on the 101-point structural grid (trapezoid,
+    # O(h^2) = 5e-5 of the flap inertia, times 3 deg), the mode's stiffness by Gauss quadrature.
+    c = rc.examples.load("model_rotor")
+    c["rotor"]["blade"].pop("lock_number")
+    c["rotor"]["blade"]["mass_per_length"] = 0.176
+    c["rotor"]["hub"] = {"type": "articulated", "flap_hinge_over_R": 0.0}
+    c["rotor"]["blade"]["structure"] = {
+        "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [200.0, 200.0],
+        "EI_lag": [2e4, 2e4], "GJ": [50.0, 50.0]}
+    c["rotor"]["blade"]["modes"] = {"bending": 1, "torsion": 0}
+    coned = copy.deepcopy(c)
+    coned["rotor"]["hub"]["precone_deg"] = 3.0
+    a, b = rc.trim(c).summary(), rc.trim(coned).summary()
+    for key in ("collective_deg", "cyclic_sin_deg", "beta0_deg", "beta1c_deg", "beta1s_deg"):
+        assert b[key] == pytest.approx(a[key], abs=5e-4), key
+    assert b["CP_over_sigma"] == pytest.approx(a["CP_over_sigma"], rel=1e-5)
+
+
+def test_precone_relieves_the_hingeless_root_moment(rigid_control):
+    # Coned to the blade's own mean tip slope, the centrifugal moment balances most of the
+    # thrust moment at the root (the remainder: the elastic curvature of the blade; measured
+    # 0.40 of the unconed moment).
+    beta0 = rigid_control.summary()["beta0_deg"]
+    s = solve(hingeless(precone_deg=beta0))
+    m0 = rigid_control.blade_loads.mean("flap_moment")[0]
+    assert abs(s.blade_loads.mean("flap_moment")[0]) < 0.5 * abs(m0)
+
+
+def test_gravity_loads_the_blade_but_not_the_rotor_thrust():
+    # Hover, trimmed to the same thrust with and without the weight. The hub loads exclude the
+    # blades' weight (a static load of the aircraft's mass); the blade's root shear carries the
+    # weight outboard of the root: 6 kg/m g (R - e) with the hingeless blade's uniform
+    # outboard part and the 15 kg/m root section (0.05-0.1 R). Thrust to 1e-6 (the same trim
+    # target); the shear to 1 %: the 101-point grid's trapezoid across the mass step at 0.1 R
+    # (up to 9 kg/m x h/2 x g = 2 N of 295 N); the mean inertial vertical force vanishes.
+    def case(gravity: bool) -> dict:
+        c = rc.examples.load("hingeless_blade")
+        c["rotor"]["blade"]["modes"]["gravity"] = gravity
+        c["trim"] = {"type": "wind_tunnel", "targets": {"CT_over_sigma": 0.06},
+                     "variables": ["collective"]}
+        return c
+
+    with_g, without = rc.trim(case(True)), rc.trim(case(False))
+    assert with_g.converged and without.converged
+    assert with_g.summary()["CT"] == pytest.approx(without.summary()["CT"], rel=1e-6)
+    R, g = 4.9, 9.80665
+    weight = g * (15.0 * 0.05 * R + 6.0 * 0.9 * R)
+    shear = with_g.blade_loads.mean("shear_vertical")[0] - without.blade_loads.mean("shear_vertical")[0]
+    assert shear == pytest.approx(-weight, rel=1e-2)
+    assert with_g.summary()["beta0_deg"] < without.summary()["beta0_deg"]
+
+
+def test_pitch_coupling_per_mode_equals_delta3_for_the_rigid_flap_mode():
+    # The rigid flap mode of a centrally hinged blade has unit root slope (w = r): K_P1 = tan 20
+    # deg is delta3 = 20 deg.
+    c = rc.examples.load("model_rotor")
+    c["rotor"]["blade"].pop("lock_number")
+    c["rotor"]["blade"]["mass_per_length"] = 0.176
+    c["rotor"]["hub"] = {"type": "articulated", "flap_hinge_over_R": 0.0}
+    c["rotor"]["blade"]["structure"] = {
+        "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [200.0, 200.0],
+        "EI_lag": [2e4, 2e4], "GJ": [50.0, 50.0]}
+    c["rotor"]["blade"]["modes"] = {"bending": 1, "torsion": 0}
+    d3, kp = copy.deepcopy(c), copy.deepcopy(c)
+    d3["rotor"]["hub"]["delta3_deg"] = 20.0
+    kp["rotor"]["blade"]["modes"]["pitch_coupling"] = [math.tan(math.radians(20.0))]
+    a, b, plain = rc.trim(d3).summary(), rc.trim(kp).summary(), rc.trim(c).summary()
+    for key in ("collective_deg", "cyclic_sin_deg", "beta0_deg", "beta1s_deg"):
+        assert b[key] == pytest.approx(a[key], abs=1e-8), key
+    assert abs(a["collective_deg"] - plain["collective_deg"]) > 0.1  # the coupling acts
+
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda c: c["rotor"]["hub"].update(control_damping=5.0), "rotor.hub.control_damping"),
+        (lambda c: c["rotor"]["hub"].update(lag_damper_limit=-1.0), "rotor.hub.lag_damper_limit"),
+        (lambda c: c["rotor"]["blade"]["modes"].update(pitch_coupling=[0.1]),
+         "rotor.blade.modes.pitch_coupling"),
+        (lambda c: c["rotor"]["blade"]["structure"].update(cg_offset=[0.0, 0.0, 0.5, 0.5]),
+         "polar_inertia"),
+    ],
+)
+def test_bad_pitch_inputs_name_the_key(edit, key):
+    c = rc.examples.load("hingeless_blade")
+    edit(c)
+    with pytest.raises(ValueError, match=key.replace(".", r"\.")):
+        rc.solve(c)
