@@ -52,6 +52,13 @@ struct Hub {
   double pitch_bearing_over_R = unset;  // not given: the flap hinge offset
   double control_stiffness = unset;
   double control_damping = 0.0;     // N m s/rad, with control_stiffness (elastic blade)
+  // Root geometry of the elastic blade (seed Part I section 2.2): torque offset (elastic axis
+  // ahead of the radial line, toward the rotation), gimbal / teeter undersling (blades below the
+  // pivot), droop and sweep outboard of the pitch bearing (down, aft).
+  double torque_offset_over_R = 0.0;
+  double undersling_over_R = 0.0;
+  double droop_deg = 0.0;
+  double sweep_deg = 0.0;
   // Lag damper relief: the damper moment is lag_damper * zeta' up to this moment (N m), then
   // constant (elastic blade; not given: linear).
   double lag_damper_limit = unset;

@@ -342,6 +342,15 @@ void validate_hub(const Hub& h, int blades) {
                  "control-system torsional stiffness in N m/rad");
   non_negative(h.control_damping, "rotor.hub.control_damping",
                "control-system damping in N m s/rad");
+  in_range(h.torque_offset_over_R, -0.2, 0.2, "rotor.hub.torque_offset_over_R",
+           "torque offset / R (small)");
+  in_range(h.undersling_over_R, -0.2, 0.2, "rotor.hub.undersling_over_R",
+           "gimbal undersling / R (small)");
+  in_range(h.droop_deg, -20.0, 20.0, "rotor.hub.droop_deg", "droop in degrees (small angle)");
+  in_range(h.sweep_deg, -20.0, 20.0, "rotor.hub.sweep_deg", "sweep in degrees (small angle)");
+  if (h.undersling_over_R != 0.0 && h.type != HubType::gimballed && h.type != HubType::teetering)
+    fail("rotor.hub.undersling_over_R", std::to_string(h.undersling_over_R),
+         "0 unless rotor.hub.type is gimballed or teetering (the blades below the pivot)");
   if (h.control_damping > 0 && !is_set(h.control_stiffness))
     fail("rotor.hub.control_damping", std::to_string(h.control_damping),
          "a flexible control system: give rotor.hub.control_stiffness too");

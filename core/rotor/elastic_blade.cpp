@@ -174,6 +174,9 @@ void add_hub_rotation(ModalBlade& b, const RotorModel& model) {
   M.col(0).tail(n) = M.row(0).tail(n).transpose();
   K.row(0) = M.row(0);  // centrifugal: K_hh = int m r^2, K_hk = int m r w_k
   K.col(0) = M.col(0);
+  // The gimbal or teeter spring, per blade as the rigid blade's (rotor_model: 2 K / N about
+  // each gimbal axis, K / 2 for a teeter), in the rigid blade's inertia unit.
+  K(0, 0) += model.flap.spring * model.flap.inertia;
   prepend(b.w, r_points);
   prepend(b.w_slope, Eigen::VectorXd::Ones(P));
   prepend(b.v, Eigen::VectorXd::Zero(P));
@@ -216,7 +219,7 @@ SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::
   const double wind_t = flight_.mu_x * s + flight_.mu_y * c;
   v.u_T = p.r + wind_t + v_dot;
   v.u_R = wind_r;
-  v.u_P = v.lambda + w_dot + wind_r * (slope + modes_.precone);
+  v.u_P = v.lambda + w_dot + wind_r * (slope + axis(p.r).z_slope);
   const double elastic_twist = modes_.theta.size() ? modes_.theta.row(row).dot(q) : 0.0;
   v.theta = elastic_twist + controls_.theta0 + p.twist + controls_.theta1c * c +
             controls_.theta1s * s - modes_.pitch_coupling.dot(q);
@@ -234,7 +237,7 @@ BladeMotion ElasticBladeComponent::motion(const Eigen::VectorXd& q, const Eigen:
   m.q_dot = q_dot;
   m.q_ddot = q_ddot.size() == q.size() ? q_ddot : Eigen::VectorXd::Zero(q.size());
   const Eigen::VectorXd c = flap_combination();
-  m.beta = c.dot(q) + modes_.precone;
+  m.beta = c.dot(q) + flap_offset();
   m.beta_dot = c.dot(q_dot);
   m.beta_ddot = c.dot(m.q_ddot);
   return m;
@@ -255,15 +258,17 @@ void ElasticBladeComponent::foreshortening(const Eigen::VectorXd& q, const Eigen
                                            Eigen::VectorXd& s, Eigen::VectorXd& s_dot,
                                            const Eigen::VectorXd* q_ddot,
                                            Eigen::VectorXd* s_ddot) const {
-  // s(r) = 1/2 int_e^r (w_p'^2 + v'^2) dr with the total flap slope w_p' = beta_p + w' of the
-  // preconed blade, its rate int (w_p' w_dot' + v' v_dot') dr and (when q_ddot is given) its
-  // acceleration int (w_p' w_ddot' + w_dot'^2 + v' v_ddot' + v_dot'^2) dr, on the grid by the
-  // trapezoidal rule.
+  // s(r) = 1/2 int_e^r (w_p'^2 + v_p'^2) dr with the total slopes w_p' = z0' + w' and
+  // v_p' = y0' + v' of the preconed, drooped and swept blade, its rate
+  // int (w_p' w_dot' + v_p' v_dot') dr and (when q_ddot is given) its acceleration
+  // int (w_p' w_ddot' + w_dot'^2 + v_p' v_ddot' + v_dot'^2) dr, on the grid by the trapezoidal
+  // rule; less the radial displacement z_FA beta_G of an underslung blade on a tilting hub.
   const Eigen::Index G = modes_.grid_r.size();
   double a_prev = 0.0, b_prev = 0.0, c_prev = 0.0;
   for (Eigen::Index i = 0; i < G; ++i) {
-    const double ws = modes_.grid_w_slope.row(i).dot(q) + modes_.precone;
-    const double vs = modes_.grid_v_slope.row(i).dot(q);
+    const Axis ax = axis(modes_.grid_r[i]);
+    const double ws = modes_.grid_w_slope.row(i).dot(q) + ax.z_slope;
+    const double vs = modes_.grid_v_slope.row(i).dot(q) + ax.y_slope;
     const double wr = modes_.grid_w_slope.row(i).dot(q_dot);
     const double vr = modes_.grid_v_slope.row(i).dot(q_dot);
     const double a = 0.5 * (ws * ws + vs * vs), b = ws * wr + vs * vr;
@@ -284,6 +289,27 @@ void ElasticBladeComponent::foreshortening(const Eigen::VectorXd& q, const Eigen
     b_prev = b;
     c_prev = c;
   }
+  if (modes_.hub_dof >= 0 && modes_.undersling != 0.0) {
+    const int h = modes_.hub_dof;
+    s.array() -= modes_.undersling * q[h];
+    s_dot.array() -= modes_.undersling * q_dot[h];
+    if (s_ddot && q_ddot) s_ddot->array() -= modes_.undersling * (*q_ddot)[h];
+  }
+}
+
+double ElasticBladeComponent::flap_offset() const {
+  return (axis(1.0).z - axis(modes_.flap_root).z) / (1.0 - modes_.flap_root);
+}
+
+ElasticBladeComponent::Axis ElasticBladeComponent::axis(double r) const {
+  Axis a;
+  const double outboard = r > modes_.pitch_bearing ? r - modes_.pitch_bearing : 0.0;
+  const double step = r > modes_.pitch_bearing ? 1.0 : 0.0;
+  a.y = modes_.torque_offset - modes_.sweep * outboard;
+  a.z = modes_.precone * r - modes_.undersling - modes_.droop * outboard;
+  a.y_slope = -modes_.sweep * step;
+  a.z_slope = modes_.precone - modes_.droop * step;
+  return a;
 }
 
 double ElasticBladeComponent::cyclic_pitch(double psi) const {
@@ -319,7 +345,9 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
     const double w_ddot = modes_.grid_w.row(i).dot(m.q_ddot);
     const double v_ddot = modes_.grid_v.row(i).dot(m.q_ddot);
-    const double r = modes_.grid_r[i], x = r - shortening[i], z = modes_.precone * r + w;
+    const double r = modes_.grid_r[i], x = r - shortening[i];
+    const Axis ax = axis(r);
+    const double z = ax.z + w;
     const double mass = modes_.grid_weight[i] * modes_.grid_mass[i];
     // The section's pitch and pitch acceleration (commanded, kinematic coupling, twist dofs).
     const double theta_mean = modes_.modes_collective + modes_.grid_twist[i];
@@ -329,7 +357,7 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     // The cg, x_I aft of the elastic axis: (y, z) offset -x_I (cos theta, sin theta), its
     // acceleration from the pitch acceleration (linearised about the modes' pitch).
     const double xI = modes_.grid_cg[i];
-    const double y_cg = v - xI * std::cos(theta), z_cg = z - xI * std::sin(theta);
+    const double y_cg = ax.y + v - xI * std::cos(theta), z_cg = z - xI * std::sin(theta);
     const double y_ddot = v_ddot + xI * std::sin(theta_mean) * phi_ddot;
     const double z_ddot = w_ddot - xI * std::cos(theta_mean) * phi_ddot;
     // With the radial motion -s of the shortening: its acceleration -s'' and its Coriolis force
@@ -348,15 +376,16 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     const auto& p = model_.points[i];
     const auto& s = loads[i];
     const Eigen::Index row = static_cast<Eigen::Index>(i);
-    const double ws = modes_.w_slope.row(row).dot(m.q) + modes_.precone;
-    const double vs = modes_.v_slope.row(row).dot(m.q);
+    const Axis ax = axis(p.r);
+    const double ws = modes_.w_slope.row(row).dot(m.q) + ax.z_slope;
+    const double vs = modes_.v_slope.row(row).dot(m.q) + ax.y_slope;
     const Eigen::Vector3d u = Eigen::Vector3d(1.0, vs, ws).normalized();
     const Eigen::Vector3d n = Eigen::Vector3d(-ws, 0.0, 1.0).normalized();
     const Eigen::Vector3d t = Eigen::Vector3d(-vs, 1.0, 0.0).normalized();
     const Eigen::Vector3d fa = p.weight * (s.fz * n - s.fx * t + s.fr * u);
     visit(p.r,
-          Eigen::Vector3d(p.r - shortened(p.r), modes_.v.row(row).dot(m.q),
-                          modes_.precone * p.r + modes_.w.row(row).dot(m.q)),
+          Eigen::Vector3d(p.r - shortened(p.r), ax.y + modes_.v.row(row).dot(m.q),
+                          ax.z + modes_.w.row(row).dot(m.q)),
           fa, true, p.weight * s.moment);
   }
 }
@@ -389,10 +418,10 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
     if (std::abs(modes_.grid_r[i] - r) < std::abs(modes_.grid_r[nearest] - r)) nearest = i;
   Eigen::VectorXd s(modes_.grid_r.size()), s_dot(modes_.grid_r.size());
   foreshortening(m.q, m.q_dot, s, s_dot);
+  const Axis ax = axis(modes_.grid_r[nearest]);
   const Eigen::Vector3d station(modes_.grid_r[nearest] - s[nearest],
-                                modes_.grid_v.row(nearest).dot(m.q),
-                                modes_.precone * modes_.grid_r[nearest] +
-                                    modes_.grid_w.row(nearest).dot(m.q));
+                                ax.y + modes_.grid_v.row(nearest).dot(m.q),
+                                ax.z + modes_.grid_w.row(nearest).dot(m.q));
   StationLoads out;
   for_each_force(psi, m, loads, [&](double ri, const Eigen::Vector3d& pos,
                                     const Eigen::Vector3d& f, bool aero, double couple) {
@@ -439,9 +468,11 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     if (modes_.theta.size()) g.noalias() += (p.weight * s.moment) * modes_.theta.row(row).transpose();
     // The rigid pitch turns the blade about the (straight) feathering axis: the lift on the
     // lead-deflected blade and the in-plane force on the flapped one add their moments.
-    if (pitch >= 0 && p.r >= modes_.pitch_bearing)
-      bent_blade += p.weight * (modes_.v.row(row).dot(q) * s.fz -
-                                (modes_.precone * p.r + modes_.w.row(row).dot(q)) * (-s.fx));
+    if (pitch >= 0 && p.r >= modes_.pitch_bearing) {
+      const Axis ax = axis(p.r), at_bearing = axis(modes_.pitch_bearing);
+      bent_blade += p.weight * ((ax.y - at_bearing.y + modes_.v.row(row).dot(q)) * s.fz -
+                                (ax.z - at_bearing.z + modes_.w.row(row).dot(q)) * (-s.fx));
+    }
   }
   if (modes_.structural_damping.size() == q_dot.size())
     g.noalias() -= modes_.structural_damping.cwiseProduct(q_dot);
@@ -461,7 +492,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
       g.noalias() += (2.0 * modes_.grid_weight[i] * modes_.grid_mass[i] * shortening_rate_[i]) *
                      modes_.grid_v.row(i).transpose();
   }
-  // Section inertia on the grid (docs/theory/elastic-blade-pitch.md): precone, gravity, the cg
+  // Section inertia on the grid (docs/theory/elastic-blade-pitch.md): root geometry, gravity, the cg
   // offset's steady and cyclic terms, and the twist dofs' propeller moment of the commanded
   // pitch (their parts linear in q are in M and K).
   const Eigen::Vector3d grav = gravity(psi);
@@ -473,9 +504,11 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     const double mass = wgt * modes_.grid_mass[i], xI = modes_.grid_cg[i];
     const double theta_mean = modes_.modes_collective + modes_.grid_twist[i];
     const double c = std::cos(theta_mean), s = std::sin(theta_mean);
-    // Bending: the preconed blade's centrifugal force normal to it, gravity, and the cg's
-    // centrifugal force and commanded-pitch acceleration.
-    double fw = mass * (grav.z() - modes_.precone * r), fv = mass * grav.y();
+    // Bending: the centrifugal force m (r, y0) normal to the undeformed axis (precone, droop,
+    // sweep, torque offset: -r z0' on the flap, y0 - r y0' on the lag shapes), gravity, and the
+    // cg's centrifugal force and commanded-pitch acceleration.
+    const Axis ax = axis(r);
+    double fw = mass * (grav.z() - r * ax.z_slope), fv = mass * (grav.y() + ax.y - r * ax.y_slope);
     double fws = 0.0, fvs = 0.0;
     if (xI != 0.0) {
       fws = mass * xI * r * std::sin(theta_mean + chi);
@@ -487,9 +520,13 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
                    fws * modes_.grid_w_slope.row(i).transpose() +
                    fvs * modes_.grid_v_slope.row(i).transpose();
     if (pitch >= 0) {
-      const double v = modes_.grid_v.row(i).dot(q);
-      const double z = modes_.precone * r + modes_.grid_w.row(i).dot(q);
-      bent_blade += mass * (v * grav.z() - z * (v + grav.y()));
+      if (r >= modes_.pitch_bearing) {
+        const Axis at_bearing = axis(modes_.pitch_bearing);
+        const double y = ax.y + modes_.grid_v.row(i).dot(q);
+        const double z = ax.z + modes_.grid_w.row(i).dot(q);
+        bent_blade +=
+            mass * ((y - at_bearing.y) * grav.z() - (z - at_bearing.z) * (y + grav.y()));
+      }
     }
     if (!twist) continue;
     const double I = wgt * modes_.grid_I_theta[i];
@@ -497,7 +534,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
     double moment = I * (phi + cyclic - 0.5 * std::sin(2.0 * theta));
     if (xI != 0.0)
-      moment += mass * xI * (s * grav.y() - c * grav.z() + c * r * modes_.precone);
+      moment += mass * xI * (s * grav.y() - c * grav.z() + r * (c * ax.z_slope - s * ax.y_slope));
     g.noalias() += moment * modes_.grid_theta.row(i).transpose();
   }
   if (pitch >= 0) g[pitch] += bent_blade;

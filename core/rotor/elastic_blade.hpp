@@ -77,6 +77,12 @@ struct ModalBlade {
   double modes_collective = 0;     // rad: the collective of the modes (the cg couplings' pitch)
   // Root geometry and loads options, set by the caller (RotorSolver from the case):
   double precone = 0;              // rad, the blade coned up from the centre of rotation
+  // Root geometry (seed Part I section 2.2): torque offset x_FA / R (the elastic axis ahead of
+  // the radial line through the centre, toward the rotation), gimbal undersling z_FA / R (the
+  // blades below the gimbal / teeter pivot), droop and sweep of the blade outboard of the pitch
+  // bearing (rad, down and aft). The undeformed elastic axis is then at (y0, z0)(r) = (x_FA -
+  // sweep (r - r_FA)+, beta_p r - z_FA - droop (r - r_FA)+).
+  double torque_offset = 0, undersling = 0, droop = 0, sweep = 0;
   double gravity = 0;              // g / (Omega^2 R); 0: no gravity
   // Lag damper moment limit M_max / (rho Omega^2 R^5): the damper moment is C zeta' up to it,
   // then M_max (a relief valve); infinite: linear.
@@ -148,7 +154,8 @@ class ElasticBladeComponent : public BladeComponent {
   // gives the rigid blade's thrust; the blade inboard of the offset adds its centrifugal force.
   RootLoads root_loads(double psi, const BladeMotion& m,
                        const std::vector<aero::SectionLoads>& loads) const override;
-  double flap_offset() const override { return modes_.precone; }
+  // The undeformed tip's flap angle about the flap root (precone, droop), added to c . q.
+  double flap_offset() const override;
 
   // The moment about the feathering axis at the pitch bearing that the control system reacts
   // (pitch-link moment, nose-up positive, / (rho Omega^2 R^5)): with a flexible control system
@@ -192,6 +199,11 @@ class ElasticBladeComponent : public BladeComponent {
   double cyclic_pitch(double psi) const;
   // Gravity in the rotating frame (radial, lead, up) / (Omega^2 R) at azimuth psi.
   Eigen::Vector3d gravity(double psi) const;
+  // The undeformed elastic axis at r / R: lead and vertical offsets and their slopes.
+  struct Axis {
+    double y = 0, z = 0, y_slope = 0, z_slope = 0;
+  };
+  Axis axis(double r) const;
   // Radial shortening of the deflected blade on the grid and its rate (per unit psi).
   void foreshortening(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot, Eigen::VectorXd& s,
                       Eigen::VectorXd& s_dot, const Eigen::VectorXd* q_ddot = nullptr,

@@ -33,6 +33,11 @@ RotorSolver::RotorSolver(const io::Case& c) : case_(c) {
     twist.polar_inertia_given = !case_.rotor.blade.structure.polar_inertia.empty();
     rotor::add_twist(modes, *model_, b, twist);
     modes.precone = model_->precone;
+    const auto& hub = case_.rotor.hub;
+    modes.torque_offset = hub.torque_offset_over_R;
+    modes.undersling = hub.undersling_over_R;
+    modes.droop = hub.droop_deg * deg;
+    modes.sweep = hub.sweep_deg * deg;
     modes.gravity = mi.gravity ? model_->gravity / (model_->omega * model_->omega * model_->radius)
                                : 0.0;
     if (io::is_set(case_.rotor.hub.lag_damper_limit))

@@ -70,6 +70,10 @@ void bind_io(py::module_& m) {
       .def_readwrite("pitch_bearing_over_R", &Hub::pitch_bearing_over_R)
       .def_readwrite("control_stiffness", &Hub::control_stiffness)
       .def_readwrite("control_damping", &Hub::control_damping)
+      .def_readwrite("torque_offset_over_R", &Hub::torque_offset_over_R)
+      .def_readwrite("undersling_over_R", &Hub::undersling_over_R)
+      .def_readwrite("droop_deg", &Hub::droop_deg)
+      .def_readwrite("sweep_deg", &Hub::sweep_deg)
       .def_readwrite("lag_damper_limit", &Hub::lag_damper_limit);
 
   py::class_<BladeStructureInput>(m, "BladeStructureInput")

@@ -597,6 +597,15 @@ SCHEMA = Section(
                         "control_stiffness": Number(
                             unit="N m/rad", nullable=True,
                             doc="control-system torsional stiffness (default: rigid)"),
+                        "torque_offset_over_R": Number(
+                            doc="elastic blade: torque offset / R (axis ahead, toward rotation)"),
+                        "undersling_over_R": Number(
+                            doc="elastic blade: gimbal / teeter undersling / R (blades below)"),
+                        "droop_deg": Number(unit="deg",
+                                            doc="elastic blade: droop outboard of the pitch bearing"),
+                        "sweep_deg": Number(unit="deg",
+                                            doc="elastic blade: sweep (aft) outboard of the pitch "
+                                                "bearing"),
                         "control_damping": Number(
                             unit="N m s/rad",
                             doc="control-system damping (with control_stiffness)"),

@@ -177,3 +177,62 @@ def test_bad_pitch_inputs_name_the_key(edit, key):
     edit(c)
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         rc.solve(c)
+
+
+def test_gimbal_spring_moment_is_the_hub_moment():
+    # A three-bladed gimballed rotor with a gimbal spring K (N m/rad): the hub moment, from the
+    # blades' root loads by force integration, is the spring's moment K |tilt| (the gimbal
+    # equation is the moment equilibrium of the rotor disk). 2 %: with K = 0 the same sum leaves
+    # 11 N m (the second-order kinematics of the root loads), here 0.7 % of 260 N m.
+    def case(k: float) -> dict:
+        c = rc.examples.load("hingeless_blade")
+        c["rotor"]["blades"] = 3
+        c["rotor"]["hub"] = {"type": "gimballed", "flap_spring": k}
+        c["operating"]["advance_ratio"] = 0.2
+        c["operating"]["shaft_angle_deg"] = -4.0
+        c["rotor"]["blade"]["modes"]["torsion"] = 0
+        return c
+
+    R, omega = 4.9, 425.0 * 2 * math.pi / 60
+    unit = 1.225 * math.pi * R**2 * (omega * R) ** 2 * R
+    k = 2.0e4
+    sm = solve(case(k)).summary()
+    moment = math.hypot(sm["CMx"], sm["CMy"]) * unit
+    tilt = math.radians(math.hypot(sm["beta1c_deg"], sm["beta1s_deg"]))
+    assert moment == pytest.approx(k * tilt, rel=0.02)
+    free = solve(case(0.0)).summary()
+    assert math.hypot(free["CMx"], free["CMy"]) * unit < 0.05 * moment
+
+
+def test_torque_offset_adds_the_centrifugal_lead_moment():
+    # The elastic axis ahead of the radial line by x_FA: the centrifugal force at each section
+    # has the lead component m Omega^2 x_FA, so the mean lag moment at the root grows by
+    # x_FA Omega^2 int_e^R m (r - e) dr. A lag-stiff blade (EI_lag x 100) keeps the deflections'
+    # share small: 2 %.
+    base = hingeless()
+    base["rotor"]["blade"]["structure"]["EI_lag"] = [1e8, 1e8, 2e7, 2e7]
+    offset = copy.deepcopy(base)
+    offset["rotor"]["hub"]["torque_offset_over_R"] = 0.01
+    a, b = solve(base).blade_loads, solve(offset).blade_loads
+    R, omega, e = 4.9, 425.0 * 2 * math.pi / 60, 0.05
+    r = np.linspace(e, 1.0, 4001) * R
+    m = np.where(r < 0.1 * R, 15.0, 6.0)
+    expected = 0.01 * R * omega**2 * np.trapezoid(m * (r - e * R), r)
+    delta = b.mean("lag_moment")[0] - a.mean("lag_moment")[0]
+    assert delta == pytest.approx(expected, rel=0.02)
+
+
+def test_droop_from_the_centre_is_negative_precone():
+    # With the pitch bearing at the centre, droop outboard of it is the whole blade coned down:
+    # the same solution as precone -beta (to round-off: the same geometry by two keys).
+    c = rc.examples.load("hingeless_blade")
+    c["operating"]["advance_ratio"] = 0.15
+    c["rotor"]["hub"]["pitch_bearing_over_R"] = 0.0
+    drooped, coned = copy.deepcopy(c), copy.deepcopy(c)
+    drooped["rotor"]["hub"]["droop_deg"] = 1.5
+    coned["rotor"]["hub"]["precone_deg"] = -1.5
+    a, b = solve(drooped), solve(coned)
+    for key in ("CT_over_sigma", "CP_over_sigma", "beta0_deg", "beta1s_deg"):
+        assert a.summary()[key] == pytest.approx(b.summary()[key], rel=1e-9, abs=1e-12), key
+    np.testing.assert_allclose(a.blade_loads.flap_moment, b.blade_loads.flap_moment, rtol=1e-9,
+                               atol=1e-9)

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/rotor/elastic_blade.hpp"
 #include "core/rotor/rotor_model.hpp"
+#include "core/solvers/harmonic_balance.hpp"
+#include "core/solvers/time_marching.hpp"
 #include "tests/cpp/support/cases.hpp"
 
 namespace rotorcraft {
@@ -129,6 +132,74 @@ TEST(ElasticPitch, LagDamperMomentIsLimited) {
   const Eigen::VectorXd expected =
       (moment - std::copysign(limited.lag_damper_limit, moment)) * b.lag_root_slope;
   EXPECT_LT((g2 - g1 - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(ElasticPitch, HarmonicBalanceMatchesTimeIntegration) {
+  // The whole elastic blade with every coupling of this file (3 bending modes, the rigid pitch
+  // with control stiffness and damping, one torsion mode, cg offset, delta3, precone, droop,
+  // torque offset, gravity, lag damper relief) at mu = 0.3: the harmonic-balance periodic solution
+  // against a fourth-order Runge-Kutta integration to periodicity of the same equations (an
+  // independent method; it does not use the damping or spring estimates). Harmonics 0-2 of
+  // every dof within 1 % of that dof's largest harmonic: the harmonic balance with J = 72 carries
+  // an O((pi / J)^2) = 2e-3 representation error of the forcing (measured 0.04-0.15 %).
+  io::Case c = uniform_mass_case();
+  c.rotor.hub.delta3_deg = 15.0;
+  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const double xI = 0.002;
+  auto blade = structure::uniform_blade(m.radius, 0.5, 60.0, 3e3, 15.0, 0.5 * xI * xI + 3e-5,
+                                        -8.0 * std::numbers::pi / 180.0);
+  blade.sections.cg = {xI, xI};
+  blade.structural_damping = 0.04;  // the time integration's transients decay in ~100 revolutions
+  structure::BendingModeOptions o;
+  o.root = structure::RootRestraint::cantilever;
+  o.flap_offset = o.lag_offset = 0.05 * m.radius;
+  o.collective = 0.15;
+  rotor::ModalBlade b = rotor::modal_blade(m, blade, o, 3);
+  rotor::TwistOptions t;
+  t.torsion.offset = 0.05 * m.radius;
+  t.torsion.control_stiffness = 40.0;
+  t.control_damping = 0.05;
+  t.count = 1;
+  rotor::add_twist(b, m, blade, t);
+  b.precone = 0.03;
+  b.droop = 0.01;
+  b.torque_offset = 0.005;
+  b.gravity = m.gravity / (m.omega * m.omega * m.radius);
+  rotor::ElasticBladeComponent elastic(m, b);
+  rotor::FlightCondition f{0.3, 0.0, -0.3 * std::sin(4 * std::numbers::pi / 180.0), 0.07};
+  rotor::ControlAngles u{0.16, 0.02, -0.08};
+  rotor::InflowField in;
+  in.mu_z = f.mu_z;
+  in.lambda_i = 0.02;
+  in.kappa_x = 1.0;
+  elastic.set_condition(f, u, in);
+  solvers::HarmonicBalanceOptions ho;
+  ho.azimuth_steps = 72;
+  ho.harmonics = 24;
+  ho.tolerance = 1e-12;
+  ho.max_revolutions = 2000;
+  solvers::HarmonicBalance hb(elastic, ho);
+  ASSERT_EQ(hb.solve().status, SolverStatus::converged);
+  solvers::TimeMarchingOptions to;
+  to.steps_per_revolution = 360;
+  to.tolerance = 1e-10;
+  to.max_revolutions = 600;
+  const int n = elastic.dof_count();
+  const auto tm = solvers::march_to_periodic(elastic, Eigen::VectorXd::Zero(n),
+                                             Eigen::VectorXd::Zero(n), 2, to);
+  ASSERT_EQ(tm.status, SolverStatus::converged) << tm.revolutions;
+  std::printf("time integration: %d revolutions\n", tm.revolutions);
+  for (int d = 0; d < n; ++d) {
+    double scale = 0, worst = 0;
+    for (int h = 0; h <= 2; ++h) {
+      scale = std::max(scale, std::abs(tm.harmonics(d, h)));
+      worst = std::max(worst, std::abs(hb.coefficients()(d, h) - tm.harmonics(d, h)));
+    }
+    EXPECT_LT(worst, 0.01 * scale) << "dof " << d << ": " << worst / scale;
+    std::printf("dof %d: largest harmonic %.3e, relative difference %.2e\n", d, scale,
+                worst / scale);
+  }
+  EXPECT_GT(std::abs(tm.harmonics(b.pitch_dof, 0)), 1e-4);  // the pitch dof deflects
 }
 
 }  // namespace
