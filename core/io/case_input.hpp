@@ -142,6 +142,10 @@ struct Operating {
   double climb_ratio = 0.0;         // V_climb / (Omega R), adds to mu_z
   double climb_speed = unset;       // m/s, alternative to climb_ratio
   double height_over_R = unset;     // rotor hub height above ground; ground effect when set
+  // Steady angular rates of the shaft (a steady manoeuvre, seed Part I section 2.2 shaft
+  // motion): pitch nose-up and roll right-side-down positive, deg/s.
+  double pitch_rate_deg_s = 0.0;
+  double roll_rate_deg_s = 0.0;
 };
 
 enum class InflowModel { uniform, linear, prescribed_wake, free_wake };

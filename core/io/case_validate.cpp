@@ -540,6 +540,10 @@ void validate_operating(const Operating& o, const Rotor& r) {
   in_range(o.shaft_angle_deg, -90.0, 90.0, k + "shaft_angle_deg",
            "shaft angle in degrees, positive aft", false, true);
   in_range(o.climb_ratio, -3.0, 3.0, k + "climb_ratio", "climb ratio V_climb / (Omega R)", true);
+  in_range(o.pitch_rate_deg_s, -360.0, 360.0, k + "pitch_rate_deg_s",
+           "shaft pitch rate in deg/s (nose-up positive)", true);
+  in_range(o.roll_rate_deg_s, -360.0, 360.0, k + "roll_rate_deg_s",
+           "shaft roll rate in deg/s (right side down positive)", true);
   if (is_set(o.climb_speed)) {
     if (o.climb_ratio != 0.0) {
       fail(k + "climb_speed", text(o.climb_speed),

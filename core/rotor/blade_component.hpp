@@ -20,6 +20,16 @@ struct FlightCondition {
   double mu_y = 0;   // lateral (kept zero in wind-tunnel cases)
   double mu_z = 0;   // axial component, positive down through the disk (climb)
   double shaft_angle = 0;  // rad, positive aft tilt (gravity's direction in shaft axes)
+  // Steady angular velocity of the shaft / Omega, rotor-frame shaft axes (x aft, y toward
+  // psi = 90 deg): the gyroscopic acceleration 2 Omega r (w_x cos psi + w_y sin psi) up of a
+  // blade point and its velocity r (w_x sin psi - w_y cos psi) up.
+  double hub_rate_x = 0, hub_rate_y = 0;
+  double gyroscopic(double psi) const {
+    return 2.0 * (hub_rate_x * std::cos(psi) + hub_rate_y * std::sin(psi));
+  }
+  double hub_velocity(double psi) const {
+    return hub_rate_x * std::sin(psi) - hub_rate_y * std::cos(psi);
+  }
 };
 
 struct ControlAngles {

@@ -67,9 +67,11 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
   b.grid_v = columns(on_grid.lag, k);
   b.grid_w_slope = columns(on_grid.flap_slope, k) * R;
   b.grid_v_slope = columns(on_grid.lag_slope, k) * R;
-  b.grid_weight = Eigen::VectorXd::Constant(G, (R - lo) / R / (G - 1));
-  b.grid_weight[0] *= 0.5;
-  b.grid_weight[G - 1] *= 0.5;
+  // Simpson weights on the odd-sized grid (O(h^4) for the smooth parts of the integrands).
+  const double h = (R - lo) / R / (G - 1);
+  b.grid_weight.resize(G);
+  for (int i = 0; i < G; ++i)
+    b.grid_weight[i] = h / 3.0 * (i == 0 || i == G - 1 ? 1.0 : (i % 2 ? 4.0 : 2.0));
   b.grid_mass.resize(G);
   b.grid_cg.resize(G);
   b.grid_twist.resize(G);
@@ -219,7 +221,8 @@ SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::
   const double wind_t = flight_.mu_x * s + flight_.mu_y * c;
   v.u_T = p.r + wind_t + v_dot;
   v.u_R = wind_r;
-  v.u_P = v.lambda + w_dot + wind_r * (slope + axis(p.r).z_slope);
+  v.u_P = v.lambda + w_dot + wind_r * (slope + axis(p.r).z_slope) +
+          p.r * flight_.hub_velocity(psi);
   const double elastic_twist = modes_.theta.size() ? modes_.theta.row(row).dot(q) : 0.0;
   v.theta = elastic_twist + controls_.theta0 + p.twist + controls_.theta1c * c +
             controls_.theta1s * s - modes_.pitch_coupling.dot(q);
@@ -339,7 +342,7 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     return (1 - f) * shortening[j] + f * shortening[j + 1];
   };
   const Eigen::Vector3d g = weight ? gravity(psi) : Eigen::Vector3d::Zero();
-  const double cyclic = cyclic_pitch(psi);
+  const double cyclic = cyclic_pitch(psi), gyro = flight_.gyroscopic(psi);
   for (Eigen::Index i = 0; i < G; ++i) {
     const double w = modes_.grid_w.row(i).dot(m.q), v = modes_.grid_v.row(i).dot(m.q);
     const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
@@ -364,7 +367,7 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     // 2 s' (the rigid blade's 2 beta beta').
     const Eigen::Vector3d f = mass * Eigen::Vector3d(x + 2.0 * v_dot + acceleration[i] + g.x(),
                                                      y_cg - y_ddot + 2.0 * rate[i] + g.y(),
-                                                     -z_ddot + g.z());
+                                                     -z_ddot + g.z() - gyro * r);
     // Rotational inertia about the cg (the polar inertia less the cg's transfer term): its
     // angular acceleration and propeller moment, nose-up about the span.
     const double I_cg = modes_.grid_weight[i] *
@@ -496,7 +499,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
   // offset's steady and cyclic terms, and the twist dofs' propeller moment of the commanded
   // pitch (their parts linear in q are in M and K).
   const Eigen::Vector3d grav = gravity(psi);
-  const double cyclic = cyclic_pitch(psi);
+  const double cyclic = cyclic_pitch(psi), gyro = flight_.gyroscopic(psi);
   const double chi = controls_.theta0 - modes_.modes_collective + cyclic;
   const bool twist = modes_.grid_theta.size() > 0 && (pitch >= 0 || modes_.torsion_first >= 0);
   for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i) {
@@ -508,7 +511,9 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // sweep, torque offset: -r z0' on the flap, y0 - r y0' on the lag shapes), gravity, and the
     // cg's centrifugal force and commanded-pitch acceleration.
     const Axis ax = axis(r);
-    double fw = mass * (grav.z() - r * ax.z_slope), fv = mass * (grav.y() + ax.y - r * ax.y_slope);
+    // The shaft's angular velocity: the gyroscopic force -2 m r (w . ) up, with the weight.
+    const double up = grav.z() - gyro * r;
+    double fw = mass * (up - r * ax.z_slope), fv = mass * (grav.y() + ax.y - r * ax.y_slope);
     double fws = 0.0, fvs = 0.0;
     if (xI != 0.0) {
       fws = mass * xI * r * std::sin(theta_mean + chi);
@@ -525,7 +530,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
         const double y = ax.y + modes_.grid_v.row(i).dot(q);
         const double z = ax.z + modes_.grid_w.row(i).dot(q);
         bent_blade +=
-            mass * ((y - at_bearing.y) * grav.z() - (z - at_bearing.z) * (y + grav.y()));
+            mass * ((y - at_bearing.y) * up - (z - at_bearing.z) * (y + grav.y()));
       }
     }
     if (!twist) continue;
@@ -534,7 +539,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
     double moment = I * (phi + cyclic - 0.5 * std::sin(2.0 * theta));
     if (xI != 0.0)
-      moment += mass * xI * (s * grav.y() - c * grav.z() + r * (c * ax.z_slope - s * ax.y_slope));
+      moment += mass * xI * (s * grav.y() - c * up + r * (c * ax.z_slope - s * ax.y_slope));
     g.noalias() += moment * modes_.grid_theta.row(i).transpose();
   }
   if (pitch >= 0) g[pitch] += bent_blade;

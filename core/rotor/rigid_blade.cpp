@@ -75,7 +75,8 @@ SectionVelocity RigidBladeComponent::velocity(int i, double psi, const BladeMoti
   const double wind_t = flight_.mu_x * s + flight_.mu_y * c;
   v.u_T = p.r + wind_t - (p.r - model_.lag.e) * m.zeta_dot;
   v.u_R = wind_r;
-  v.u_P = v.lambda + (p.r - model_.flap.e) * m.beta_dot + wind_r * m.beta;
+  v.u_P = v.lambda + (p.r - model_.flap.e) * m.beta_dot + wind_r * m.beta +
+          p.r * flight_.hub_velocity(psi);
   v.theta = controls_.theta0 + p.twist + controls_.theta1c * c + controls_.theta1s * s -
             model_.pitch_flap * m.beta;
   return v;
@@ -93,7 +94,9 @@ void RigidBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     flap_moment += p.weight * (p.r - model_.flap.e) * s.fz;
     lag_moment += p.weight * (p.r - model_.lag.e) * s.fx;
   }
-  g[0] = flap_moment / model_.flap.inertia + flap_preload_;
+  // Gyroscopic moment of the shaft's angular velocity: -int m r (r - e) dr 2 (w . ) / I.
+  const double centrifugal = 1.0 + model_.flap.e * model_.flap.first_moment / model_.flap.inertia;
+  g[0] = flap_moment / model_.flap.inertia + flap_preload_ - centrifugal * flight_.gyroscopic(psi);
   if (model_.has_lag) {
     g[1] = lag_moment / model_.lag.inertia - 2.0 * m.beta * m.beta_dot -
            model_.lag.damper * m.zeta_dot;
@@ -129,14 +132,19 @@ RootLoads RigidBladeComponent::root_loads(double psi, const BladeMotion& m,
   const Eigen::Vector3d v_rel = u_b * bd + u_z * zd;
   const Eigen::Vector3d a_rel = -u * bd * bd + 2.0 * u_bz * bd * zd + u_zz * zd * zd +
                                 u_b * m.beta_ddot + u_z * m.zeta_ddot;
+  // With the shaft's angular velocity: the gyroscopic acceleration 2 (w . ) r up, r = e + rho
+  // u_x (its constant part e with the hinge's, below).
+  const double gyro = flight_.gyroscopic(psi);
   const Eigen::Vector3d w = a_rel + Eigen::Vector3d(-2.0 * v_rel.y(), 2.0 * v_rel.x(), 0.0) -
-                            Eigen::Vector3d(u.x(), u.y(), 0.0);
+                            Eigen::Vector3d(u.x(), u.y(), 0.0) +
+                            Eigen::Vector3d(0.0, 0.0, gyro * u.x());
   const double e = model_.flap.e;
   const HingeDof& f = model_.flap;
   const Eigen::Vector3d er(1.0, 0.0, 0.0);
-  Eigen::Vector3d force = -(f.first_moment * w + f.mass * Eigen::Vector3d(-e, 0.0, 0.0));
-  Eigen::Vector3d moment =
-      -(e * f.first_moment * er.cross(w) + f.inertia * u.cross(w) - e * f.first_moment * u.cross(er));
+  const Eigen::Vector3d a0(-e, 0.0, gyro * e);  // the hinge's acceleration
+  Eigen::Vector3d force = -(f.first_moment * w + f.mass * a0);
+  Eigen::Vector3d moment = -(e * f.first_moment * er.cross(w) + f.inertia * u.cross(w) +
+                             f.first_moment * u.cross(a0) + e * f.mass * er.cross(a0));
   Eigen::Vector3d aero_moment = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];

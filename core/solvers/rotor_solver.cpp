@@ -82,6 +82,13 @@ rotor::FlightCondition RotorSolver::flight(double alpha) const {
   f.mu_x = mu * std::cos(alpha) + lc * std::sin(alpha);
   f.mu_z = -mu * std::sin(alpha) + lc * std::cos(alpha);
   f.shaft_angle = alpha;
+  // Body rates to the rotor's shaft axes (x aft, y toward psi = 90): pitch q about y; roll p
+  // about the forward axis, -x. A clockwise rotor works in the mirrored frame (y -> -y), where
+  // an angular velocity's x component changes sign.
+  const double rate = deg / model_->omega;
+  const double mirror = model_->rotation == io::Rotation::clockwise ? -1.0 : 1.0;
+  f.hub_rate_x = -mirror * o.roll_rate_deg_s * rate;
+  f.hub_rate_y = o.pitch_rate_deg_s * rate;
   return f;
 }
 

@@ -147,6 +147,8 @@ void bind_io(py::module_& m) {
       .def_readwrite("speed", &Operating::speed)
       .def_readwrite("shaft_angle_deg", &Operating::shaft_angle_deg)
       .def_readwrite("climb_ratio", &Operating::climb_ratio)
+      .def_readwrite("pitch_rate_deg_s", &Operating::pitch_rate_deg_s)
+      .def_readwrite("roll_rate_deg_s", &Operating::roll_rate_deg_s)
       .def_readwrite("climb_speed", &Operating::climb_speed)
       .def_readwrite("height_over_R", &Operating::height_over_R);
 
