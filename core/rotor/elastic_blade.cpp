@@ -442,6 +442,14 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
   return out;
 }
 
+double ElasticBladeComponent::section_pitch(double r, double psi, const Eigen::VectorXd& q) const {
+  Eigen::Index nearest = 0;
+  for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i)
+    if (std::abs(modes_.grid_r[i] - r) < std::abs(modes_.grid_r[nearest] - r)) nearest = i;
+  return controls_.theta0 + modes_.grid_twist[nearest] + cyclic_pitch(psi) +
+         modes_.grid_phi.row(nearest).dot(q);
+}
+
 double ElasticBladeComponent::pitch_link_moment(double psi, const BladeMotion& m,
                                                 const std::vector<aero::SectionLoads>& loads) const {
   if (modes_.pitch_dof >= 0) {

@@ -163,6 +163,9 @@ class ElasticBladeComponent : public BladeComponent {
   // station torsion moment at the bearing).
   double pitch_link_moment(double psi, const BladeMotion& m,
                            const std::vector<aero::SectionLoads>& loads) const;
+  // The pitch of the section at r / R (rad): command, twist, kinematic coupling and the twist
+  // dofs (the nearest structural grid point): the angle of its principal axes.
+  double section_pitch(double r, double psi, const Eigen::VectorXd& q) const;
   Eigen::VectorXd flap_combination() const override;
 
   // Loads at the blade section at r / R (>= the root offset) by force integration: the

@@ -137,6 +137,8 @@ RotorSolution RotorSolver::solution() const {
                     &b.lag_moment, &b.torsion_moment})
       x->resize(S, J);
     b.pitch_link_moment.resize(J);
+    b.beamwise_moment.resize(S, J);
+    b.chordwise_moment.resize(S, J);
     const double force_unit = m.density * m.tip_speed * m.tip_speed * m.radius * m.radius;
     const double moment_unit = force_unit * m.radius;
     Eigen::VectorXd q(n), qd(n), qdd(n);
@@ -152,6 +154,10 @@ RotorSolution RotorSolver::solution() const {
         b.flap_moment(k, j) = moment_unit * l.flap_moment;
         b.lag_moment(k, j) = moment_unit * l.lag_moment;
         b.torsion_moment(k, j) = moment_unit * l.torsion_moment;
+        const double theta = elastic->section_pitch(b.r[k], s.psi[j], q);
+        const double c = std::cos(theta), sn = std::sin(theta);
+        b.beamwise_moment(k, j) = b.flap_moment(k, j) * c - b.lag_moment(k, j) * sn;
+        b.chordwise_moment(k, j) = b.flap_moment(k, j) * sn + b.lag_moment(k, j) * c;
       }
       b.pitch_link_moment[j] = moment_unit * elastic->pitch_link_moment(s.psi[j], motion, sec);
     }

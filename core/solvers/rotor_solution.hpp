@@ -44,6 +44,10 @@ struct BladeLoads {
   // positive): K_theta p_d + C_theta p_d' with a flexible control system, else by force
   // integration at the pitch bearing.
   Eigen::VectorXd pitch_link_moment;
+  // The bending moments in the section's principal axes (turned by the section pitch theta):
+  // beamwise (about the chordwise axis) M_f cos theta - M_l sin theta, chordwise (about the
+  // normal axis) M_f sin theta + M_l cos theta; N m, stations x azimuths.
+  Eigen::MatrixXd beamwise_moment, chordwise_moment;
 };
 
 struct Power {

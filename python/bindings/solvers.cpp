@@ -92,7 +92,9 @@ void bind_solvers(py::module_& m) {
       .def_readonly("flap_moment", &BladeLoads::flap_moment)
       .def_readonly("lag_moment", &BladeLoads::lag_moment)
       .def_readonly("torsion_moment", &BladeLoads::torsion_moment)
-      .def_readonly("pitch_link_moment", &BladeLoads::pitch_link_moment);
+      .def_readonly("pitch_link_moment", &BladeLoads::pitch_link_moment)
+      .def_readonly("beamwise_moment", &BladeLoads::beamwise_moment)
+      .def_readonly("chordwise_moment", &BladeLoads::chordwise_moment);
   py::class_<RotorSolution> s(m, "RotorSolution");
 #define RC_FIELD(name) s.def_readonly(#name, &RotorSolution::name)
   RC_FIELD(r); RC_FIELD(psi); RC_FIELD(blades); RC_FIELD(sigma); RC_FIELD(lock_number);

@@ -136,7 +136,7 @@ def _passages(rows: np.ndarray, psi_deg: np.ndarray) -> np.ndarray:
 
 
 BLADE_LOAD_NAMES = ("shear_radial", "shear_inplane", "shear_vertical", "flap_moment",
-                    "lag_moment", "torsion_moment")
+                    "lag_moment", "torsion_moment", "beamwise_moment", "chordwise_moment")
 
 
 @dataclass(frozen=True)
@@ -144,7 +144,9 @@ class BladeLoads:
     """Loads of the elastic blade by force integration (reference blade, rotating frame), SI:
     shears in N (radial, in plane toward the rotation, vertical) and moments in N m (flap:
     tip-up bending positive; lag: lead bending positive; torsion: nose-up positive), each
-    (len(r_over_R), len(psi_deg)). ``pitch_link_moment`` (N m, len(psi_deg)): the moment about
+    (len(r_over_R), len(psi_deg)); the same bending moments in the section's principal axes
+    (turned by the section pitch): ``beamwise_moment`` (about the chordwise axis) and
+    ``chordwise_moment`` (about the normal axis). ``pitch_link_moment`` (N m, len(psi_deg)): the moment about
     the feathering axis the control system reacts, nose-up positive (K_theta p_d + C_theta p_d'
     with rotor.hub.control_stiffness, else by force integration at the pitch bearing); its
     ``pitch_link_mean()`` and ``pitch_link_oscillatory()``. Present only when the case has
@@ -158,6 +160,8 @@ class BladeLoads:
     flap_moment: np.ndarray
     lag_moment: np.ndarray
     torsion_moment: np.ndarray
+    beamwise_moment: np.ndarray
+    chordwise_moment: np.ndarray
     pitch_link_moment: np.ndarray
 
     def pitch_link_mean(self) -> float:

@@ -236,3 +236,18 @@ def test_droop_from_the_centre_is_negative_precone():
         assert a.summary()[key] == pytest.approx(b.summary()[key], rel=1e-9, abs=1e-12), key
     np.testing.assert_allclose(a.blade_loads.flap_moment, b.blade_loads.flap_moment, rtol=1e-9,
                                atol=1e-9)
+
+
+def test_principal_axis_moments_turn_with_the_section_pitch():
+    # Hover, rigid control: the beamwise and chordwise moments are the flap and lag moments
+    # turned by the section pitch (8 deg collective, -8 deg twist, the nose-down elastic twist):
+    # the magnitude is kept exactly, and the angle at the root station is the root pitch
+    # theta_0 + theta_tw(0.05 R) = 7.6 deg less the elastic twist there (zero: cantilevered).
+    c = rc.examples.load("hingeless_blade")
+    b = solve(c).blade_loads
+    np.testing.assert_allclose(np.hypot(b.beamwise_moment, b.chordwise_moment),
+                               np.hypot(b.flap_moment, b.lag_moment), rtol=1e-12)
+    f, lag = b.flap_moment[0, 0], b.lag_moment[0, 0]
+    beam, chord = b.beamwise_moment[0, 0], b.chordwise_moment[0, 0]
+    angle = math.atan2(chord * f - beam * lag, beam * f + chord * lag)
+    assert math.degrees(angle) == pytest.approx(8.0 - 8.0 * 0.05, abs=1e-6)
