@@ -265,6 +265,9 @@ struct Trim {
   double tolerance = 1.0e-5;        // on coefficients over sigma, and on angles in radians
   int max_iterations = 40;
   double jacobian_step_deg = 0.1;
+  // Largest change of any trim variable in one Newton step (deg): a larger step is scaled down
+  // as a whole (damped Newton), so a far start does not jump past stall.
+  double max_step_deg = 3.0;
   int jacobian_update_every = 0;    // recompute D every n iterations (0 = only at the start)
 };
 

@@ -694,6 +694,8 @@ void validate_trim(const Trim& t) {
   at_least(t.max_iterations, 1, k + "max_iterations", "trim iterations");
   in_range(t.jacobian_step_deg, 0.0, 10.0, k + "jacobian_step_deg",
            "finite-difference control step in degrees", true, true);
+  in_range(t.max_step_deg, 0.0, 60.0, k + "max_step_deg",
+           "largest trim-variable change per Newton step in degrees", true, true);
   at_least(t.jacobian_update_every, 0, k + "jacobian_update_every",
            "recompute the trim Jacobian every n iterations (0 = only at the start)");
 }

@@ -121,6 +121,7 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
   info.status = SolverStatus::max_iterations;
   double previous = INFINITY;
   Eigen::VectorXd last_step, M_previous;
+  double step_fraction = 1.0;  // of the last Newton step taken (damped: < 1)
   bool have_D = false;
   if (start && start->jacobian.rows() == n && start->jacobian.cols() == n &&
       start->jacobian.allFinite()) {
@@ -149,13 +150,14 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
     // Recompute D by finite differences when the last step did not halve the residual (the
     // seed's "recalculated occasionally"); otherwise a Broyden rank-one update keeps D
     // consistent with the last step at no cost.
-    if (have_D && res <= 0.5 * previous && last_step.size() == n) {
+    const double expected = previous * (1.0 - 0.5 * step_fraction);
+    if (have_D && res <= expected && last_step.size() == n) {
       const Eigen::VectorXd dM = M - M_previous;
       const double s2 = last_step.squaredNorm();
       if (s2 > 0) D += (dM - D * last_step) * last_step.transpose() / s2;
       info.jacobian = D;
     }
-    const bool update = !have_D || res > 0.5 * previous ||
+    const bool update = !have_D || res > expected ||
                         (t.jacobian_update_every > 0 && it % t.jacobian_update_every == 0);
     if (update) {
       if (!jacobian()) {
@@ -174,7 +176,12 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
       info.message = "trim Jacobian is singular: the chosen variables do not control the targets";
       break;
     }
-    const Eigen::VectorXd step = lu.solve(info.target_values - M) * t.relaxation;
+    Eigen::VectorXd step = lu.solve(info.target_values - M) * t.relaxation;
+    // Damped Newton: at most max_step_deg on any variable, the direction kept. The residual is
+    // then expected to fall by the step's fraction only, which the Jacobian test allows for.
+    const double longest = step.cwiseAbs().maxCoeff(), limit = t.max_step_deg * deg;
+    step_fraction = longest > limit ? limit / longest : 1.0;
+    step *= step_fraction;
     last_step = step;
     bool out_of_range = false;
     for (int k = 0; k < n; ++k) {

@@ -286,6 +286,7 @@ void bind_io(py::module_& m) {
       .def_readwrite("tolerance", &Trim::tolerance)
       .def_readwrite("max_iterations", &Trim::max_iterations)
       .def_readwrite("jacobian_step_deg", &Trim::jacobian_step_deg)
+      .def_readwrite("max_step_deg", &Trim::max_step_deg)
       .def_readwrite("jacobian_update_every", &Trim::jacobian_update_every);
 
   py::class_<Controls>(m, "Controls")

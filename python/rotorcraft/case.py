@@ -770,6 +770,7 @@ SCHEMA = Section(
                 "tolerance": Number(doc="trim tolerance"),
                 "max_iterations": Integer(doc="trim iterations"),
                 "jacobian_step_deg": Number(unit="deg", doc="finite-difference control step"),
+                "max_step_deg": Number(unit="deg", doc="largest control change per Newton step"),
                 "jacobian_update_every": Integer(doc="Jacobian update interval (0: only at start)"),
             },
         ),

@@ -71,3 +71,24 @@ def test_solve_releases_the_gil():
     # With the GIL held the ticker could not run at all during the solve; released, it ticks
     # about every millisecond (allow a factor 5 for a loaded machine).
     assert len(during) > (end - start) * 1000 / 5, (len(during), end - start)
+
+
+@pytest.mark.parametrize("ct_over_sigma", [0.10, 0.12])
+def test_damped_newton_trim_from_a_far_start_stays_on_the_attached_branch(ct_over_sigma):
+    # Hover from the example's 8 deg start to a high thrust (18.5 / 20.4 deg needed): the full
+    # first Newton step, from the Jacobian at 8 deg, overshot into stall (25.7 deg, a failed
+    # solution; at 0.12 a trim at 42.6 deg on the deep-stall branch). With steps of at most
+    # trim.max_step_deg (3 deg) the trim converges in a few iterations to the attached solution,
+    # the same as from a near start.
+    def case(collective: float) -> dict:
+        c = rc.examples.load("model_rotor")
+        c["operating"]["advance_ratio"] = 0.0
+        c["trim"]["targets"]["CT_over_sigma"] = ct_over_sigma
+        c["controls"]["collective_deg"] = collective
+        return c
+
+    far, near = rc.trim(case(8.0)), rc.trim(case(19.0))
+    assert far.converged and near.converged
+    assert far.summary()["trim_iterations"] <= 10
+    assert far.summary()["collective_deg"] == pytest.approx(near.summary()["collective_deg"], abs=1e-3)
+    assert far.summary()["collective_deg"] < 22.0
