@@ -43,12 +43,13 @@ def test_stiff_control_system_is_the_rigid_limit(rigid_control):
     for key in ("CT_over_sigma", "CP_over_sigma", "beta0_deg", "beta1c_deg", "beta1s_deg"):
         assert b[key] == pytest.approx(a[key], rel=1e-5, abs=1e-6), key
     # The pitch-link moment: restoring moment K p_d against the force integration about the
-    # feathering axis of the rigid case. Measured 0.9 % apart in the mean: the rigid pitch's
-    # generalised force omits the deflected-section tilts and the bent blade's inertial terms
-    # of second order (docs/theory/elastic-blade-pitch.md); 2 % allowed.
+    # feathering axis of the rigid case. Measured 0.02 % apart in the mean and 0.7 % in the
+    # oscillatory part: the rigid pitch's generalised force omits the deflected-section tilts
+    # and the bent blade's inertial terms of second order (docs/theory/elastic-blade-pitch.md);
+    # 0.1 % and 2 % allowed.
     la, lb = rigid_control.blade_loads, s.blade_loads
-    assert lb.pitch_link_mean() == pytest.approx(la.pitch_link_mean(), rel=0.02)
-    assert lb.pitch_link_oscillatory() == pytest.approx(la.pitch_link_oscillatory(), rel=0.05)
+    assert lb.pitch_link_mean() == pytest.approx(la.pitch_link_mean(), rel=1e-3)
+    assert lb.pitch_link_oscillatory() == pytest.approx(la.pitch_link_oscillatory(), rel=0.02)
     # Rigid control: the pitch-link moment is the station torsion moment at the bearing.
     np.testing.assert_allclose(la.pitch_link_moment, la.torsion_moment[0], rtol=1e-12)
 
@@ -58,8 +59,8 @@ def test_pitch_link_moment_in_hover_balances_the_propeller_moment():
     # axis. The restoring moment K_theta p_d (from the solved dof) equals the moment of every
     # force on the blade about the axis by force integration (the station torsion moment at the
     # bearing, evaluated with the same motion): the modal pitch equation is checked against an
-    # independent sum of the forces in N m. 0.5 %: the two quadratures (aerodynamic points and
-    # the 101-point grid) and the section tilts.
+    # independent sum of the forces in N m. Measured 5e-7 (the same forces on the same grid,
+    # the section tilts second order in hover); 1e-5 allowed.
     c = hingeless(control_stiffness=2.0e4)
     c["operating"]["advance_ratio"] = 0.0
     c["rotor"]["blade"]["modes"]["torsion"] = 0
@@ -67,7 +68,7 @@ def test_pitch_link_moment_in_hover_balances_the_propeller_moment():
     b = s.blade_loads
     restoring = b.pitch_link_mean()
     by_forces = b.mean("torsion_moment")[0]
-    assert restoring == pytest.approx(by_forces, rel=5e-3)
+    assert restoring == pytest.approx(by_forces, rel=1e-5)
     # Its size: the nose-down propeller moment of the pitched blade, -Omega^2 int I_theta
     # sin(theta) cos(theta) dr, is the largest part; the pitch deflection is p_d = M / K_theta.
     R, omega = 4.9, 425.0 * 2 * math.pi / 60
@@ -208,7 +209,7 @@ def test_torque_offset_adds_the_centrifugal_lead_moment():
     # The elastic axis ahead of the radial line by x_FA: the centrifugal force at each section
     # has the lead component m Omega^2 x_FA, so the mean lag moment at the root grows by
     # x_FA Omega^2 int_e^R m (r - e) dr. A lag-stiff blade (EI_lag x 100) keeps the deflections'
-    # share small: 2 %.
+    # share small: 2 % (measured 0.17 %).
     base = hingeless()
     base["rotor"]["blade"]["structure"]["EI_lag"] = [1e8, 1e8, 2e7, 2e7]
     offset = copy.deepcopy(base)
