@@ -23,6 +23,19 @@ def hingeless(**hub) -> dict:
     return c
 
 
+def hinged_model_rotor() -> dict:
+    """The model rotor's centrally hinged blade as an elastic blade in its one rigid flap mode."""
+    c = rc.examples.load("model_rotor")
+    c["rotor"]["blade"].pop("lock_number")
+    c["rotor"]["blade"]["mass_per_length"] = 0.176
+    c["rotor"]["hub"] = {"type": "articulated", "flap_hinge_over_R": 0.0}
+    c["rotor"]["blade"]["structure"] = {
+        "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [200.0, 200.0],
+        "EI_lag": [2e4, 2e4], "GJ": [50.0, 50.0]}
+    c["rotor"]["blade"]["modes"] = {"bending": 1, "torsion": 0}
+    return c
+
+
 def solve(c: dict) -> rc.Solution:
     s = rc.solve(c)
     assert s.converged, s.info.message
@@ -89,23 +102,16 @@ def test_flexible_control_system_reduces_the_pitch_and_the_thrust(rigid_control)
 
 def test_precone_is_absorbed_by_a_hinged_blade():
     # A centrally hinged blade (one rigid flap mode) finds its own coning: the precone only moves
-    # the reference of the mode, beta = beta_p + q. Same flapping to 5e-4 deg and power to 1e-5:
-    # the precone's centrifugal force is summed on the 101-point structural grid (trapezoid,
-    # O(h^2) = 5e-5 of the flap inertia, times 3 deg), the mode's stiffness by Gauss quadrature.
-    c = rc.examples.load("model_rotor")
-    c["rotor"]["blade"].pop("lock_number")
-    c["rotor"]["blade"]["mass_per_length"] = 0.176
-    c["rotor"]["hub"] = {"type": "articulated", "flap_hinge_over_R": 0.0}
-    c["rotor"]["blade"]["structure"] = {
-        "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [200.0, 200.0],
-        "EI_lag": [2e4, 2e4], "GJ": [50.0, 50.0]}
-    c["rotor"]["blade"]["modes"] = {"bending": 1, "torsion": 0}
+    # the reference of the mode, beta = beta_p + q. Same flapping and power to round-off
+    # (measured 2e-15): Simpson's rule on the structural grid integrates the precone's
+    # centrifugal moment int m r^2 dr exactly, as the modes' Gauss quadrature does the stiffness.
+    c = hinged_model_rotor()
     coned = copy.deepcopy(c)
     coned["rotor"]["hub"]["precone_deg"] = 3.0
     a, b = rc.trim(c).summary(), rc.trim(coned).summary()
     for key in ("collective_deg", "cyclic_sin_deg", "beta0_deg", "beta1c_deg", "beta1s_deg"):
-        assert b[key] == pytest.approx(a[key], abs=5e-4), key
-    assert b["CP_over_sigma"] == pytest.approx(a["CP_over_sigma"], rel=1e-5)
+        assert b[key] == pytest.approx(a[key], abs=1e-9), key
+    assert b["CP_over_sigma"] == pytest.approx(a["CP_over_sigma"], rel=1e-10)
 
 
 def test_precone_relieves_the_hingeless_root_moment(rigid_control):
@@ -145,14 +151,7 @@ def test_gravity_loads_the_blade_but_not_the_rotor_thrust():
 def test_pitch_coupling_per_mode_equals_delta3_for_the_rigid_flap_mode():
     # The rigid flap mode of a centrally hinged blade has unit root slope (w = r): K_P1 = tan 20
     # deg is delta3 = 20 deg.
-    c = rc.examples.load("model_rotor")
-    c["rotor"]["blade"].pop("lock_number")
-    c["rotor"]["blade"]["mass_per_length"] = 0.176
-    c["rotor"]["hub"] = {"type": "articulated", "flap_hinge_over_R": 0.0}
-    c["rotor"]["blade"]["structure"] = {
-        "r_over_R": [0.0, 1.0], "mass_per_length": [0.176, 0.176], "EI_flap": [200.0, 200.0],
-        "EI_lag": [2e4, 2e4], "GJ": [50.0, 50.0]}
-    c["rotor"]["blade"]["modes"] = {"bending": 1, "torsion": 0}
+    c = hinged_model_rotor()
     d3, kp = copy.deepcopy(c), copy.deepcopy(c)
     d3["rotor"]["hub"]["delta3_deg"] = 20.0
     kp["rotor"]["blade"]["modes"]["pitch_coupling"] = [math.tan(math.radians(20.0))]
