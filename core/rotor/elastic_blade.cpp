@@ -113,6 +113,9 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   has_lag_motion_ = modes_.grid_v.size() > 0 && modes_.grid_v.cwiseAbs().maxCoeff() > 0.0;
   shortening_.resize(modes_.grid_r.size());
   shortening_rate_.resize(modes_.grid_r.size());
+  for (auto* x : {&work_w_, &work_v_, &work_ws_, &work_vs_, &work_t_, &grid_w_q_, &grid_v_q_,
+                  &grid_phi_q_})
+    x->setZero(modes_.grid_r.size());
   // The full matrix: with a hub rotation the degrees of freedom are coupled through the
   // aerodynamic damping too (a diagonal estimate lets soft blades on a gimbal diverge).
   C_ = Eigen::MatrixXd::Zero(n, n);
@@ -510,7 +513,17 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
   const double cyclic = cyclic_pitch(psi), gyro = flight_.gyroscopic(psi);
   const double chi = controls_.theta0 - modes_.modes_collective + cyclic;
   const bool twist = modes_.grid_theta.size() > 0 && (pitch >= 0 || modes_.torsion_first >= 0);
-  for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i) {
+  // Per grid point the scalar forces on the flap and lag shapes and slopes and on the twist
+  // shapes, then one matrix-transpose product each (no per-point row access of the shapes).
+  const Eigen::Index G = modes_.grid_r.size();
+  Eigen::VectorXd &fw = work_w_, &fv = work_v_, &fws = work_ws_, &fvs = work_vs_, &ft = work_t_;
+  if (pitch >= 0) {
+    grid_w_q_.noalias() = modes_.grid_w * q;
+    grid_v_q_.noalias() = modes_.grid_v * q;
+  }
+  if (twist) grid_phi_q_.noalias() = modes_.grid_phi * q;
+  const Axis at_bearing = axis(modes_.pitch_bearing);
+  for (Eigen::Index i = 0; i < G; ++i) {
     const double wgt = modes_.grid_weight[i], r = modes_.grid_r[i];
     const double mass = wgt * modes_.grid_mass[i], xI = modes_.grid_cg[i];
     const double theta_mean = modes_.modes_collective + modes_.grid_twist[i];
@@ -521,35 +534,31 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     const Axis ax = axis(r);
     // The shaft's angular velocity: the gyroscopic force -2 m r (w . ) up, with the weight.
     const double up = grav.z() - gyro * r;
-    double fw = mass * (up - r * ax.z_slope), fv = mass * (grav.y() + ax.y - r * ax.y_slope);
-    double fws = 0.0, fvs = 0.0;
+    fw[i] = mass * (up - r * ax.z_slope);
+    fv[i] = mass * (grav.y() + ax.y - r * ax.y_slope);
+    fws[i] = fvs[i] = 0.0;
     if (xI != 0.0) {
-      fws = mass * xI * r * std::sin(theta_mean + chi);
-      fw -= mass * xI * c * cyclic;
-      fvs = mass * xI * r * std::cos(theta_mean + chi);
-      fv += mass * xI * (s * cyclic - std::cos(theta_mean + chi));
+      fws[i] = mass * xI * r * std::sin(theta_mean + chi);
+      fw[i] -= mass * xI * c * cyclic;
+      fvs[i] = mass * xI * r * std::cos(theta_mean + chi);
+      fv[i] += mass * xI * (s * cyclic - std::cos(theta_mean + chi));
     }
-    g.noalias() += fw * modes_.grid_w.row(i).transpose() + fv * modes_.grid_v.row(i).transpose() +
-                   fws * modes_.grid_w_slope.row(i).transpose() +
-                   fvs * modes_.grid_v_slope.row(i).transpose();
-    if (pitch >= 0) {
-      if (r >= modes_.pitch_bearing) {
-        const Axis at_bearing = axis(modes_.pitch_bearing);
-        const double y = ax.y + modes_.grid_v.row(i).dot(q);
-        const double z = ax.z + modes_.grid_w.row(i).dot(q);
-        bent_blade +=
-            mass * ((y - at_bearing.y) * up - (z - at_bearing.z) * (y + grav.y()));
-      }
+    if (pitch >= 0 && r >= modes_.pitch_bearing) {
+      const double y = ax.y + grid_v_q_[i], z = ax.z + grid_w_q_[i];
+      bent_blade += mass * ((y - at_bearing.y) * up - (z - at_bearing.z) * (y + grav.y()));
     }
     if (!twist) continue;
-    const double I = wgt * modes_.grid_I_theta[i];
-    const double phi = modes_.grid_phi.row(i).dot(q);
+    const double I = wgt * modes_.grid_I_theta[i], phi = grid_phi_q_[i];
     const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
-    double moment = I * (phi + cyclic - 0.5 * std::sin(2.0 * theta));
+    ft[i] = I * (phi + cyclic - 0.5 * std::sin(2.0 * theta));
     if (xI != 0.0)
-      moment += mass * xI * (s * grav.y() - c * up + r * (c * ax.z_slope - s * ax.y_slope));
-    g.noalias() += moment * modes_.grid_theta.row(i).transpose();
+      ft[i] += mass * xI * (s * grav.y() - c * up + r * (c * ax.z_slope - s * ax.y_slope));
   }
+  g.noalias() += modes_.grid_w.transpose() * fw;
+  g.noalias() += modes_.grid_v.transpose() * fv;
+  g.noalias() += modes_.grid_w_slope.transpose() * fws;
+  g.noalias() += modes_.grid_v_slope.transpose() * fvs;
+  if (twist) g.noalias() += modes_.grid_theta.transpose() * ft;
   if (pitch >= 0) g[pitch] += bent_blade;
 }
 

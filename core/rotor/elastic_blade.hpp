@@ -216,6 +216,8 @@ class ElasticBladeComponent : public BladeComponent {
   ModalBlade modes_;
   bool has_lag_motion_ = false;
   mutable Eigen::VectorXd shortening_, shortening_rate_;  // forcing workspace (no allocation)
+  mutable Eigen::VectorXd work_w_, work_v_, work_ws_, work_vs_, work_t_;  // grid forces
+  mutable Eigen::VectorXd grid_w_q_, grid_v_q_, grid_phi_q_;             // deflections on the grid
   aero::SectionOptions section_options_;
   FlightCondition flight_;
   ControlAngles controls_;
