@@ -16,13 +16,22 @@
 #    Biot-Savart share, and a free-wake trim of the model
 #    rotor, on 1 and 2 threads.
 #  - rotorcraft_bench_modes: blade bending and torsion modes and a fan plot, one thread.
-# Usage: perf/run_benchmarks.sh [trim|wake|wakeinflow|proximity|freewake|modes|all] [flags]
+#  - perf/bench_sweep.py: rc.sweep points per second on 1 and 2 workers (threads, processes)
+#    and the speed-up (target >= 1.7 on 2 cores); runs the installed Python package (the
+#    .venv's when there is one), so `sweep` alone needs no CMake build.
+# Usage: perf/run_benchmarks.sh [trim|wake|wakeinflow|proximity|freewake|modes|sweep|all] [flags]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${root}/build-perf"
 jobs="$(nproc 2>/dev/null || echo 2)"
 which="${1:-all}"
 [ $# -gt 0 ] && shift
+python="${root}/.venv/bin/python"
+[ -x "${python}" ] || python=python3
+
+if [ "${which}" = sweep ]; then
+  exec "${python}" "${root}/perf/bench_sweep.py" "$@"
+fi
 
 cmake -S "${root}" -B "${build}" -DCMAKE_BUILD_TYPE=Release -DROTORCRAFT_BUILD_PERF=ON
 cmake --build "${build}" --target rotorcraft_bench_trim rotorcraft_bench_wake_kernels \
@@ -50,4 +59,7 @@ if [ "${which}" = freewake ] || [ "${which}" = all ]; then
 fi
 if [ "${which}" = modes ] || [ "${which}" = all ]; then
   "${build}/perf/rotorcraft_bench_modes" --benchmark_counters_tabular=true "$@"
+fi
+if [ "${which}" = all ]; then
+  "${python}" "${root}/perf/bench_sweep.py"
 fi

@@ -4,6 +4,9 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <thread>
+
 #include "bindings.hpp"
 #include "core/solvers/rotor_solution.hpp"
 #include "core/solvers/trim.hpp"
@@ -13,9 +16,19 @@ namespace py = pybind11;
 namespace rotorcraft::bindings {
 namespace {
 
+// Set by request_stop(): every running solve stops at its next poll (a sweep's Ctrl-C stops
+// the solves running in its worker threads, which never see the signal themselves).
+std::atomic<bool> stop_flag{false};
+// The thread that imported the module (Python's main thread, where signals are handled).
+std::thread::id main_thread;
+
 Monitor python_monitor() {
   Monitor m;
   m.should_stop = [] {
+    if (stop_flag.load(std::memory_order_relaxed)) return true;
+    // Signal handlers run on the main thread only: elsewhere taking the GIL to check them
+    // would only serialise the threads of a parallel sweep.
+    if (std::this_thread::get_id() != main_thread) return false;
     py::gil_scoped_acquire gil;
     return PyErr_CheckSignals() != 0;
   };
@@ -26,6 +39,11 @@ Monitor python_monitor() {
 
 void bind_solvers(py::module_& m) {
   using namespace solvers;
+  main_thread = std::this_thread::get_id();
+  m.def("request_stop", [] { stop_flag = true; },
+        "Asks every running solve (any thread) to stop at its next poll; it then raises "
+        "KeyboardInterrupt. Cleared by clear_stop().");
+  m.def("clear_stop", [] { stop_flag = false; }, "Clears request_stop().");
   py::class_<HubLoads>(m, "HubLoads")
       .def_readonly("CT", &HubLoads::CT).def_readonly("CH", &HubLoads::CH)
       .def_readonly("CY", &HubLoads::CY).def_readonly("CQ", &HubLoads::CQ)

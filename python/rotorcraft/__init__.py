@@ -20,6 +20,8 @@ from .analysis import solve, trim
 from .case import Case, CaseError, load_case
 from .modes import BladeModes, fan_plot, modes
 from .solution import Solution
+from .sweep import sweep
+from .sweep_results import load_sweep, save_sweep
 
 try:
     __version__ = _metadata.version("rotorcraft")
@@ -29,4 +31,13 @@ except _metadata.PackageNotFoundError:  # running from a source tree
 __all__ = [
     "BladeModes", "Case", "CaseError", "Solution", "__version__", "examples", "fan_plot",
     "load_case", "modes", "solve", "trim", "wake",
+    "load_sweep", "save_sweep", "sweep",
 ]
+
+
+def __getattr__(name: str):  # lazy: rc.plots imports matplotlib only when it is used
+    if name == "plots":
+        import importlib
+
+        return importlib.import_module(".plots", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
