@@ -29,9 +29,21 @@ except _metadata.PackageNotFoundError:  # running from a source tree
     __version__ = "0+unknown"
 
 __all__ = [
-    "BladeModes", "Case", "CaseError", "Solution", "__version__", "examples", "fan_plot",
-    "load_case", "modes", "solve", "trim", "wake",
-    "load_sweep", "save_sweep", "sweep",
+    "BladeModes",
+    "Case",
+    "CaseError",
+    "Solution",
+    "__version__",
+    "examples",
+    "fan_plot",
+    "load_case",
+    "load_sweep",
+    "modes",
+    "save_sweep",
+    "solve",
+    "sweep",
+    "trim",
+    "wake",
 ]
 
 

@@ -24,7 +24,7 @@ import numpy as np
 if TYPE_CHECKING:  # pragma: no cover
     from .solution import Wake
 
-__all__ = ["write_wake_vtp", "write_wake_pvd", "write_passages_vtp"]
+__all__ = ["write_passages_vtp", "write_wake_pvd", "write_wake_vtp"]
 
 
 def _numbers(values: np.ndarray) -> str:

@@ -76,12 +76,12 @@ def test_fan_plot_sweeps_rotor_speed(tmp_path):
     [
         ({"EI_flap": [1.0]}, "rotor.blade.structure.EI_flap: got 1 values; one value per station"),
         ({"GJ": [2.0, -1.0]}, "rotor.blade.structure.GJ[1]: got -1; expected a value > 0"),
-        ({"r_over_R": [0.0, 0.9]}, "rotor.blade.structure.r_over_R[1]: got 0.9; expected the "
-                                   "table to reach the tip"),
-        ({"r_over_R": [0.5, 0.2]}, "rotor.blade.structure.r_over_R[1]: got 0.2; expected "
-                                   "non-decreasing"),
-        ({"polar_inertia": None}, "rotor.blade.structure.polar_inertia: got (not given); "
-                                  "required for rotor.blade.modes.torsion"),
+        ({"r_over_R": [0.0, 0.9]}, ("rotor.blade.structure.r_over_R[1]: got 0.9; expected the "
+                                    "table to reach the tip")),
+        ({"r_over_R": [0.5, 0.2]}, ("rotor.blade.structure.r_over_R[1]: got 0.2; expected "
+                                    "non-decreasing")),
+        ({"polar_inertia": None}, ("rotor.blade.structure.polar_inertia: got (not given); "
+                                   "required for rotor.blade.modes.torsion")),
     ],
 )
 def test_bad_structure_tables_name_the_key(change, text):
