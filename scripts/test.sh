@@ -20,3 +20,4 @@ build/cpp/perf/rotorcraft_bench_wake_kernels --benchmark_filter='N:1000/|Influen
 build/cpp/perf/rotorcraft_bench_wake_inflow --benchmark_min_time=0.05 --benchmark_filter='threads:1'
 build/cpp/perf/rotorcraft_bench_free_wake --benchmark_min_time=0.05 --benchmark_filter='Iteration/solver:1/threads:1'
 build/cpp/perf/rotorcraft_bench_modes --benchmark_min_time=0.05 --benchmark_filter='functions:16|bending:3/torsion:1'
+.venv/bin/python perf/bench_sweep.py --points-mu 4 --points-ct 4 --repeat 1
