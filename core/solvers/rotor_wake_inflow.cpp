@@ -332,6 +332,7 @@ void RotorSolver::solve_wake(const rotor::FlightCondition& f, const Monitor& mon
       const double res = std::sqrt((gamma - gamma_used_).squaredNorm() / gamma.size()) / scale;
       info.inflow_residual = res;
       info.inflow_history.push_back(res);
+      monitor.report("wake circulation", static_cast<int>(info.inflow_history.size()), res);
       if (!std::isfinite(res)) {
         info.status = SolverStatus::diverged;
         info.message = "circulation iteration produced a non-finite circulation";

@@ -119,6 +119,7 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
   };
 
   info.status = SolverStatus::max_iterations;
+  const std::string progress_stage = std::string("trim: ") + io::to_string(solver.input().inflow.model);
   double previous = INFINITY;
   Eigen::VectorXd last_step, M_previous;
   double step_fraction = 1.0;  // of the last Newton step taken (damped: < 1)
@@ -135,6 +136,7 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
     info.residuals = (info.target_values - M).cwiseProduct(scale);
     const double res = info.residuals.cwiseAbs().maxCoeff();
     info.residual_history.push_back(res);
+    monitor.report(progress_stage.c_str(), it, res);
     if (inner_failed(si) || !std::isfinite(res)) {
       info.status = si.status == SolverStatus::interrupted ? SolverStatus::interrupted
                     : si.wake_geometry_failed                ? si.status

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <memory>
 #include <thread>
 
 #include "bindings.hpp"
@@ -22,15 +23,30 @@ std::atomic<bool> stop_flag{false};
 // The thread that imported the module (Python's main thread, where signals are handled).
 std::thread::id main_thread;
 
-Monitor python_monitor() {
+Monitor python_monitor(py::object progress = py::none()) {
   Monitor m;
+  if (!progress.is_none()) {
+    // Called on the solving (calling) thread with the GIL released: take it for the call. The
+    // callable is shared, not copied, so copies of the Monitor touch no Python reference counts
+    // without the GIL. An exception from the callback stops the solve at its next poll and is
+    // raised when the solve returns.
+    auto callable = std::make_shared<py::object>(std::move(progress));
+    m.on_progress = [callable](const char* stage, int iteration, double residual) {
+      py::gil_scoped_acquire gil;
+      try {
+        (*callable)(stage, iteration, residual);
+      } catch (py::error_already_set& e) {
+        e.restore();
+      }
+    };
+  }
   m.should_stop = [] {
     if (stop_flag.load(std::memory_order_relaxed)) return true;
     // Signal handlers run on the main thread only: elsewhere taking the GIL to check them
     // would only serialise the threads of a parallel sweep.
     if (std::this_thread::get_id() != main_thread) return false;
     py::gil_scoped_acquire gil;
-    return PyErr_CheckSignals() != 0;
+    return PyErr_Occurred() != nullptr || PyErr_CheckSignals() != 0;
   };
   return m;
 }
@@ -130,12 +146,14 @@ void bind_solvers(py::module_& m) {
 
   m.def(
       "solve_rotor",
-      [](const io::Case& c, bool trim) {
+      [](const io::Case& c, bool trim, py::object progress) {
         RotorSolution result;
+        const Monitor monitor = python_monitor(std::move(progress));  // destroyed with the GIL
         {
           py::gil_scoped_release release;
-          result = solve_rotor(c, trim, python_monitor());
+          result = solve_rotor(c, trim, monitor);
         }
+        if (PyErr_Occurred()) throw py::error_already_set();  // from the progress callback
         if (result.info.status == SolverStatus::interrupted ||
             result.trim.status == SolverStatus::interrupted) {
           if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
@@ -143,8 +161,10 @@ void bind_solvers(py::module_& m) {
         }
         return result;
       },
-      py::arg("case"), py::arg("trim") = true,
-      "Solve one rotor case: trimmed as the case says (trim=True) or with fixed controls.");
+      py::arg("case"), py::arg("trim") = true, py::arg("progress") = py::none(),
+      "Solve one rotor case: trimmed as the case says (trim=True) or with fixed controls. "
+      "progress: None or a callable(stage, iteration, residual), called on this thread after "
+      "each trim and wake-circulation iteration.");
 
   // The field-point sum can be long (all wake unknowns for every point): run it without the GIL.
   m.def(

@@ -38,7 +38,6 @@ import multiprocessing
 import numbers
 import os
 import signal
-import sys
 import time
 import warnings
 from collections import deque
@@ -63,6 +62,7 @@ from .case import (
     apply_overrides,
     load_case,
 )
+from .progress import make_bar
 from .sweep_results import (
     CONVERGED,
     ERROR,
@@ -152,7 +152,7 @@ def _attempt(task: _Task, warm_start: dict[str, float]) -> PointResult:
         # then converted (and validated) once, inside trim / solve.
         case = Case(task.base, task.base_dir)
         apply_overrides(case.data, {**task.overrides, **warm_start})
-        summary = getattr(analysis, task.analysis)(case).summary()
+        summary = getattr(analysis, task.analysis)(case, progress=False).summary()
     except Exception as exc:  # noqa: BLE001 - any failure of one point is that point's record
         return PointResult(task.index, task.overrides, ERROR, f"{type(exc).__name__}: {exc}",
                            warm_start=warm_start)
@@ -342,18 +342,8 @@ def _warm_start_keys(base: Case, keys: Sequence[str], analysis_name: str) -> dic
 
 
 def _progress_bar(progress: bool | None, total: int) -> Any:
-    """A tqdm bar, or None. Default: shown when someone is watching (a terminal or Jupyter)."""
-    if progress is None:
-        progress = sys.stderr.isatty() or "ipykernel" in sys.modules
-    if not progress:
-        return None
-    try:
-        from tqdm.auto import tqdm
-    except ImportError:
-        warnings.warn("progress=True needs tqdm (pip install tqdm); running without a bar",
-                      stacklevel=3)
-        return None
-    return tqdm(total=total, desc="sweep", unit="point")
+    """A tqdm bar over the points, or None (see rotorcraft.progress)."""
+    return make_bar(progress, total=total, desc="sweep", unit="point")
 
 
 def _capacity(executor: cf.Executor, workers: int | None) -> int:

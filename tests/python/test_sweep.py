@@ -227,10 +227,10 @@ def test_bad_options(base):
 def test_an_exception_in_one_point_is_recorded_not_raised(base, monkeypatch, workers):
     real = rc._core.solve_rotor
 
-    def flaky(core, trim=True):
+    def flaky(core, trim=True, progress=None):
         if core.operating.advance_ratio == 0.2:
             raise RuntimeError("boom at mu = 0.2")
-        return real(core, trim)
+        return real(core, trim, progress)
 
     monkeypatch.setattr(rc._core, "solve_rotor", flaky)
     ds = rc.sweep(base, {MU: [0.1, 0.2, 0.3]}, workers=workers, progress=False)
