@@ -104,6 +104,7 @@ class _Task:
     base_dir: str
     analysis: str
     warm_start: dict[str, float]  # initial trim values from a neighbour (empty: cold start)
+    cold_retry: bool = True  # a failed warm start is tried again cold
 
 
 def _point_status(summary: Mapping[str, Any]) -> str:
@@ -122,7 +123,7 @@ def _run_point(task: _Task) -> PointResult:
     trim out of range where the cold start converges)."""
     start = time.perf_counter()
     result = _attempt(task, task.warm_start)
-    if task.warm_start and result.status != CONVERGED:
+    if task.warm_start and task.cold_retry and result.status != CONVERGED:
         result = _attempt(task, {})
     return replace(result, wall_time_s=time.perf_counter() - start)
 
@@ -373,6 +374,7 @@ class _Runner:
         self.converged: list[int] = []  # in the order they finished
         self.converged_grid = np.empty_like(plan.grid)  # their grid indices, same order
         self.interrupted = False
+        self.tried: dict[int, set[tuple]] = {}  # warm starts given to each point
 
     def task(self, i: int, cold: bool = False) -> _Task:
         """The task of point i, with the trimmed values of its nearest converged neighbour (one
@@ -387,6 +389,8 @@ class _Runner:
             if distance[nearest] <= steps.shape[1]:
                 summary = self.results[self.converged[nearest]].summary
                 start = {k: float(summary[s]) for k, s in self.warm.items()}
+        if start:
+            self.tried.setdefault(i, set()).add(tuple(sorted(start.items())))
         return _Task(i, self.plan.overrides[i], self.base_data, self.base_dir, self.analysis,
                      start)
 
@@ -400,6 +404,36 @@ class _Runner:
             self.bar.update()
         if first and self.callback is not None:
             self.callback(result)
+
+    def retry_failed(self) -> None:
+        """A second chance, in the calling thread, for points that did not converge: started
+        from a grid neighbour that converged after them (in another lane, or a retried point),
+        when that start differs from the one they had. The retry's result replaces the first
+        only if it converges; repeated while retries succeed (each success may enable
+        another)."""
+        if not self.warm:
+            return
+        try:
+            changed = True
+            while changed:
+                changed = False
+                for i in self.plan.order:
+                    first = self.results[i]
+                    if first is None or first.converged or first.status == ERROR:
+                        continue
+                    tried = set(self.tried.get(i, ()))
+                    task = self.task(i)
+                    if not task.warm_start or tuple(sorted(task.warm_start.items())) in tried:
+                        continue
+                    retry = _run_point(replace(task, cold_retry=False))  # cold failed already
+                    if retry.converged:
+                        self.results[i] = replace(
+                            retry, wall_time_s=first.wall_time_s + retry.wall_time_s)
+                        self.converged_grid[len(self.converged)] = self.plan.grid[i]
+                        self.converged.append(i)
+                        changed = True
+        except KeyboardInterrupt:
+            self.interrupted = True
 
     def run_serial(self) -> None:
         """In the calling thread, where the C++ solver sees Ctrl-C."""
@@ -608,6 +642,8 @@ def sweep(
             pool = executor or own
             # Two lanes a worker: each worker has a queued point while it runs one.
             runner.run(pool, 2 * _capacity(pool, workers) if warm else len(plan.order))
+        if not runner.interrupted:
+            runner.retry_failed()
     finally:
         if own is not None:
             own.shutdown(wait=not runner.interrupted, cancel_futures=True)

@@ -286,3 +286,22 @@ def test_import_needs_neither_xarray_nor_tqdm_nor_dask():
         "    raise SystemExit('no ImportError')\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
+
+
+def test_a_failed_point_is_retried_from_a_neighbour_that_converged_later(base, monkeypatch):
+    # On 2 threads every point of this short sweep starts its own lane, cold. Here a cold start
+    # at mu = 0.3 is made to fail (one trim iteration allowed when the collective is the case's
+    # initial 8 deg); after the sweep the point is retried from its converged neighbour
+    # (mu = 0.2) and converges there, as it would have in a serial warm-started sweep.
+    real = rc._core.solve_rotor
+
+    def cold_fails(core, trim=True, progress=None):
+        if core.operating.advance_ratio == 0.3 and core.controls.collective_deg == 8.0:
+            core.trim.max_iterations = 1
+        return real(core, trim, progress)
+
+    monkeypatch.setattr(rc._core, "solve_rotor", cold_fails)
+    ds = rc.sweep(base, {MU: [0.1, 0.2, 0.3]}, workers=2, progress=False)
+    assert bool(ds.converged.all()), ds.status.values
+    without = rc.sweep(base, {MU: [0.1, 0.2, 0.3]}, workers=2, warm_start=False, progress=False)
+    assert not bool(without.converged.sel({MU: 0.3}))  # the cold start alone fails
