@@ -38,9 +38,6 @@ _WARM_START_KEYS = {
     "shaft_angle": ("operating.shaft_angle_deg", "shaft_angle_deg"),
 }
 
-MODES = ("product", "zip")
-ANALYSES = ("trim", "solve")
-BACKENDS = ("serial", "threads", "processes")
 
 # Trim variable -> (case key holding its initial value, summary key of its trimmed value).
 _WARM_START_KEYS = {
@@ -49,7 +46,6 @@ _WARM_START_KEYS = {
     "cyclic_sin": ("controls.cyclic_sin_deg", "cyclic_sin_deg"),
     "shaft_angle": ("operating.shaft_angle_deg", "shaft_angle_deg"),
 }
-
 
 
 # Checking the sweep --------------------------------------------------------------------------

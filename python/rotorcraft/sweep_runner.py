@@ -31,19 +31,6 @@ from .sweep_results import (
 
 __all__: list[str] = []  # internal to rotorcraft.sweep
 
-MODES = ("product", "zip")
-ANALYSES = ("trim", "solve")
-BACKENDS = ("serial", "threads", "processes")
-
-# Trim variable -> (case key holding its initial value, summary key of its trimmed value).
-_WARM_START_KEYS = {
-    "collective": ("controls.collective_deg", "collective_deg"),
-    "cyclic_cos": ("controls.cyclic_cos_deg", "cyclic_cos_deg"),
-    "cyclic_sin": ("controls.cyclic_sin_deg", "cyclic_sin_deg"),
-    "shaft_angle": ("operating.shaft_angle_deg", "shaft_angle_deg"),
-}
-
-
 
 # Running one point (in a worker: threads, processes or a cluster) ----------------------------
 
