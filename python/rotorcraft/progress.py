@@ -11,8 +11,20 @@ __all__ = ["make_bar", "watching"]
 
 
 def watching() -> bool:
-    """True in a terminal (stderr a TTY) or a Jupyter kernel."""
-    return sys.stderr.isatty() or "ipykernel" in sys.modules
+    """True in a terminal (stderr a TTY) or when running in a Jupyter kernel (not merely with
+    ipykernel imported, as a test session that executes notebooks has it)."""
+    return sys.stderr.isatty() or _in_kernel()
+
+
+def _in_kernel() -> bool:
+    ipython = sys.modules.get("IPython")
+    if ipython is None:
+        return False
+    try:
+        shell = ipython.get_ipython()
+    except Exception:  # noqa: BLE001 - any IPython oddity: not a kernel
+        return False
+    return shell is not None and "IPKernelApp" in getattr(shell, "config", {})
 
 
 def make_bar(progress: bool | None, **tqdm_args: Any) -> Any:

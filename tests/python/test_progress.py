@@ -52,5 +52,10 @@ def test_progress_bar_on_stderr(capsys):
 
 
 def test_no_bar_when_not_watched(capsys):
-    rc.trim(rc.examples.load("model_rotor"))  # progress=None, stderr captured: not a terminal
+    # progress=None, stderr captured: not a terminal; importing ipykernel (as the notebook tests
+    # do in this process) does not make it a Jupyter kernel.
+    pytest.importorskip("ipykernel")
+    import ipykernel  # noqa: F401
+
+    rc.trim(rc.examples.load("model_rotor"))
     assert capsys.readouterr().err == ""
