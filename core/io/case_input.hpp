@@ -99,6 +99,9 @@ struct ModesInput {
   // times each mode's flap root slope); empty: delta3 only.
   std::vector<double> pitch_coupling;
   bool gravity = true;              // the blades' weight in the equations and loads
+  // Recompute the modes at the trimmed collective and trim again (until it moves by less than
+  // 0.1 deg, at most 3 times): the stiffness dyadic turns with the pitch.
+  bool follow_trim = false;
 };
 
 struct Blade {

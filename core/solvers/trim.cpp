@@ -207,7 +207,48 @@ RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor, const Trim
   return s;
 }
 
+namespace {
+
+RotorSolution solve_staged(const io::Case& c, bool trim, const Monitor& monitor);
+
+}  // namespace
+
 RotorSolution solve_rotor(const io::Case& c, bool trim, const Monitor& monitor) {
+  RotorSolution s = solve_staged(c, trim, monitor);
+  const auto& modes = c.rotor.blade.modes;
+  if (!trim || !c.rotor.blade.structure.given() || !modes.follow_trim ||
+      c.trim.type == io::TrimType::none)
+    return s;
+  // The modes at the trimmed collective (they turn with the pitch), then the trim again from
+  // the last controls; until the collective settles within 0.1 deg, at most 3 times.
+  double at = (io::is_set(modes.collective_deg) ? modes.collective_deg
+                                                : c.controls.collective_deg) * deg;
+  if (s.trim.stages.empty())
+    s.trim.stages.push_back("modes at collective " + std::to_string(at / deg) + " deg: " +
+                            to_string(s.trim.status) + " in " +
+                            std::to_string(s.trim.iterations) + " iterations");
+  for (int pass = 0; pass < 3 && s.trim.status == SolverStatus::converged; ++pass) {
+    if (std::abs(s.collective - at) < 0.1 * deg) break;
+    io::Case again = c;
+    at = s.collective;
+    again.rotor.blade.modes.collective_deg = at / deg;
+    again.controls.collective_deg = s.collective / deg;
+    again.controls.cyclic_cos_deg = s.cyclic_cos / deg;
+    again.controls.cyclic_sin_deg = s.cyclic_sin / deg;
+    again.operating.shaft_angle_deg = s.shaft_angle / deg;
+    auto stages = s.trim.stages;
+    s = solve_staged(again, trim, monitor);
+    stages.push_back("modes at collective " + std::to_string(at / deg) + " deg: " +
+                     to_string(s.trim.status) + " in " + std::to_string(s.trim.iterations) +
+                     " iterations");
+    s.trim.stages = stages;
+  }
+  return s;
+}
+
+namespace {
+
+RotorSolution solve_staged(const io::Case& c, bool trim, const Monitor& monitor) {
   io::Case copy = c;
   if (!trim) copy.trim.type = io::TrimType::none;
   RotorSolver solver(copy);
@@ -253,5 +294,7 @@ RotorSolution solve_rotor(const io::Case& c, bool trim, const Monitor& monitor) 
   s.trim.stages = stages;
   return s;
 }
+
+}  // namespace
 
 }  // namespace rotorcraft::solvers

@@ -95,7 +95,8 @@ void bind_io(py::module_& m) {
       .def_readwrite("basis_functions", &ModesInput::basis_functions)
       .def_readwrite("collective_deg", &ModesInput::collective_deg)
       .def_readwrite("pitch_coupling", &ModesInput::pitch_coupling)
-      .def_readwrite("gravity", &ModesInput::gravity);
+      .def_readwrite("gravity", &ModesInput::gravity)
+      .def_readwrite("follow_trim", &ModesInput::follow_trim);
 
   py::class_<AirfoilStation>(m, "AirfoilStation")
       .def(py::init<>())

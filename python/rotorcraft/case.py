@@ -703,6 +703,8 @@ SCHEMA = Section(
                                         "bending mode"),
                                 "gravity": Boolean(doc="the blades' weight in the elastic "
                                                        "blade's equations and loads"),
+                                "follow_trim": Boolean(doc="recompute the modes at the trimmed "
+                                                           "collective and trim again"),
                             },
                         ),
                     },

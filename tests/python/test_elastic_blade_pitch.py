@@ -251,3 +251,32 @@ def test_principal_axis_moments_turn_with_the_section_pitch():
     beam, chord = b.beamwise_moment[0, 0], b.chordwise_moment[0, 0]
     angle = math.atan2(chord * f - beam * lag, beam * f + chord * lag)
     assert math.degrees(angle) == pytest.approx(8.0 - 8.0 * 0.05, abs=1e-6)
+
+
+def test_modes_follow_the_trimmed_collective():
+    # rotor.blade.modes.follow_trim: the modes recomputed at the trimmed collective and the
+    # trim repeated. The result is the trim with the modes given at that collective directly
+    # (to the trim tolerance: the second trim starts from the first's controls), and it matters
+    # for the loads of this soft-in-plane hingeless blade: computing the modes at 12.7 deg
+    # instead of 8 deg nearly doubles the oscillatory root flap moment (measured 450 -> 810 N m;
+    # the pitch turns the flap-lag coupling of a lag mode near 1/rev).
+    c = hingeless()
+    c["trim"] = {"type": "wind_tunnel", "targets": {"CT_over_sigma": 0.08, "beta1c_deg": 0.0},
+                 "variables": ["collective", "cyclic_sin"]}
+    plain = rc.trim(c)
+    following = copy.deepcopy(c)
+    following["rotor"]["blade"]["modes"]["follow_trim"] = True
+    f = rc.trim(following)
+    assert plain.converged and f.converged
+    stages = f.core.trim.stages
+    assert len(stages) >= 2 and stages[0].startswith("modes at collective 8.0")
+    at = float(stages[-1].split()[3])  # the collective of the last modes
+    assert abs(at - f.summary()["collective_deg"]) < 0.1
+    direct = copy.deepcopy(c)
+    direct["rotor"]["blade"]["modes"]["collective_deg"] = at
+    d = rc.trim(direct)
+    assert d.summary()["collective_deg"] == pytest.approx(f.summary()["collective_deg"], abs=1e-3)
+    np.testing.assert_allclose(d.blade_loads.oscillatory("flap_moment"),
+                               f.blade_loads.oscillatory("flap_moment"), rtol=1e-3)
+    assert (f.blade_loads.oscillatory("flap_moment")[0] >
+            1.3 * plain.blade_loads.oscillatory("flap_moment")[0])
