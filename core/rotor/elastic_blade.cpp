@@ -419,9 +419,7 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
   require(r >= modes_.grid_r[0] - 1e-12 && r <= 1.0, "station r/R", r,
           "between the root offset and the tip");
   // The deflected station (the elastic axis): the nearest grid point.
-  Eigen::Index nearest = 0;
-  for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i)
-    if (std::abs(modes_.grid_r[i] - r) < std::abs(modes_.grid_r[nearest] - r)) nearest = i;
+  const Eigen::Index nearest = nearest_grid_point(r);
   Eigen::VectorXd s(modes_.grid_r.size()), s_dot(modes_.grid_r.size());
   foreshortening(m.q, m.q_dot, s, s_dot);
   const Axis ax = axis(modes_.grid_r[nearest]);
@@ -445,10 +443,15 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
   return out;
 }
 
-double ElasticBladeComponent::section_pitch(double r, double psi, const Eigen::VectorXd& q) const {
+Eigen::Index ElasticBladeComponent::nearest_grid_point(double r) const {
   Eigen::Index nearest = 0;
   for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i)
     if (std::abs(modes_.grid_r[i] - r) < std::abs(modes_.grid_r[nearest] - r)) nearest = i;
+  return nearest;
+}
+
+double ElasticBladeComponent::section_pitch(double r, double psi, const Eigen::VectorXd& q) const {
+  const Eigen::Index nearest = nearest_grid_point(r);
   return controls_.theta0 + modes_.grid_twist[nearest] + cyclic_pitch(psi) +
          modes_.grid_phi.row(nearest).dot(q);
 }
@@ -468,6 +471,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
   g.setZero();
   const int pitch = modes_.pitch_dof;
   double bent_blade = 0.0;  // the rigid pitch's moment of the forces on the bent blade
+  const Axis at_bearing = axis(modes_.pitch_bearing);
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
     const SectionVelocity v = velocity(static_cast<int>(i), psi, q, q_dot);
@@ -483,7 +487,7 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     // The rigid pitch turns the blade about the (straight) feathering axis: the lift on the
     // lead-deflected blade and the in-plane force on the flapped one add their moments.
     if (pitch >= 0 && p.r >= modes_.pitch_bearing) {
-      const Axis ax = axis(p.r), at_bearing = axis(modes_.pitch_bearing);
+      const Axis ax = axis(p.r);
       bent_blade += p.weight * ((ax.y - at_bearing.y + modes_.v.row(row).dot(q)) * s.fz -
                                 (ax.z - at_bearing.z + modes_.w.row(row).dot(q)) * (-s.fx));
     }
@@ -522,7 +526,6 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     grid_v_q_.noalias() = modes_.grid_v * q;
   }
   if (twist) grid_phi_q_.noalias() = modes_.grid_phi * q;
-  const Axis at_bearing = axis(modes_.pitch_bearing);
   for (Eigen::Index i = 0; i < G; ++i) {
     const double wgt = modes_.grid_weight[i], r = modes_.grid_r[i];
     const double mass = wgt * modes_.grid_mass[i], xI = modes_.grid_cg[i];

@@ -207,6 +207,8 @@ class ElasticBladeComponent : public BladeComponent {
     double y = 0, z = 0, y_slope = 0, z_slope = 0;
   };
   Axis axis(double r) const;
+  // The structural grid point nearest r / R.
+  Eigen::Index nearest_grid_point(double r) const;
   // Radial shortening of the deflected blade on the grid and its rate (per unit psi).
   void foreshortening(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot, Eigen::VectorXd& s,
                       Eigen::VectorXd& s_dot, const Eigen::VectorXd* q_ddot = nullptr,

@@ -108,18 +108,15 @@ void add_twist(ModalBlade& b, const RotorModel& model, const structure::BladeStr
   for (auto* x : {&b.w, &b.w_slope, &b.v, &b.v_slope, &b.grid_w, &b.grid_v, &b.grid_w_slope,
                   &b.grid_v_slope})
     widen(*x, T);
-  Eigen::MatrixXd M, K;
-  full_matrices(b, M, K);
-  widen(M, T);
-  widen(K, T);
-  M.conservativeResize(n0 + T, n0 + T);
-  K.conservativeResize(n0 + T, n0 + T);
-  M.bottomRows(T).setZero();
-  K.bottomRows(T).setZero();
-  M.bottomRightCorner(T, T) = Mt;
-  K.bottomRightCorner(T, T) = Kt;
-  b.mass_matrix = M;
-  b.stiffness_matrix = K;
+  // Block diagonal: the twist dofs couple to the others only through assemble_couplings.
+  Eigen::MatrixXd M0, K0;
+  full_matrices(b, M0, K0);
+  b.mass_matrix = Eigen::MatrixXd::Zero(n0 + T, n0 + T);
+  b.stiffness_matrix = Eigen::MatrixXd::Zero(n0 + T, n0 + T);
+  b.mass_matrix.topLeftCorner(n0, n0) = M0;
+  b.stiffness_matrix.topLeftCorner(n0, n0) = K0;
+  b.mass_matrix.bottomRightCorner(T, T) = Mt;
+  b.stiffness_matrix.bottomRightCorner(T, T) = Kt;
   lengthen(b.nu2, Kt.diagonal().cwiseQuotient(Mt.diagonal()));
   lengthen(b.mass, Mt.diagonal());
   lengthen(b.root_slope, Eigen::VectorXd::Zero(T));

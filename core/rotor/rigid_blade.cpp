@@ -29,6 +29,7 @@ RigidBladeComponent::RigidBladeComponent(const RotorModel& model)
   const bool hinged =
       model.hub_type == io::HubType::articulated || model.hub_type == io::HubType::hingeless;
   flap_preload_ = hinged ? model.flap.spring * model.precone : 0.0;
+  gyroscopic_arm_ = 1.0 + model.flap.e * model.flap.first_moment / model.flap.inertia;
   beta_offset_ = hinged ? 0.0 : model.precone;
 }
 
@@ -95,8 +96,8 @@ void RigidBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
     lag_moment += p.weight * (p.r - model_.lag.e) * s.fx;
   }
   // Gyroscopic moment of the shaft's angular velocity: -int m r (r - e) dr 2 (w . ) / I.
-  const double centrifugal = 1.0 + model_.flap.e * model_.flap.first_moment / model_.flap.inertia;
-  g[0] = flap_moment / model_.flap.inertia + flap_preload_ - centrifugal * flight_.gyroscopic(psi);
+  g[0] = flap_moment / model_.flap.inertia + flap_preload_ -
+         gyroscopic_arm_ * flight_.gyroscopic(psi);
   if (model_.has_lag) {
     g[1] = lag_moment / model_.lag.inertia - 2.0 * m.beta * m.beta_dot -
            model_.lag.damper * m.zeta_dot;

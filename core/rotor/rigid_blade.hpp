@@ -69,6 +69,7 @@ class RigidBladeComponent : public BladeComponent {
   Eigen::MatrixXd M_, K_, C_;
   double flap_preload_ = 0;  // (K / I Omega^2) beta_p for hinged hubs
   double beta_offset_ = 0;   // precone carried by a gimbal / teeter hub
+  double gyroscopic_arm_ = 1;  // int m r (r - e) dr / I: the shaft rates' gyroscopic moment
 };
 
 }  // namespace rotorcraft::rotor
