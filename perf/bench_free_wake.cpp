@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/case_models.hpp"
 #include "core/common/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/solvers/trim.hpp"
@@ -42,7 +43,7 @@ void BM_FreeWakeIteration(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
   io::Case c = free_wake_case(solver);
   c.inflow.model = io::InflowModel::prescribed_wake;
-  const solvers::RotorSolution s = solvers::solve_rotor(c, true);
+  const solvers::RotorSolution s = io::solve_case(c, true);
   if (s.trim.status != SolverStatus::converged || !s.wake.lattice) {
     state.SkipWithError(("prescribed-wake trim did not converge: " + s.trim.message).c_str());
     return;
@@ -88,7 +89,7 @@ void BM_FreeWakeTrim(benchmark::State& state) {
   int iterations = 0;
   double interactions = 0;
   for (auto _ : state) {
-    const solvers::RotorSolution s = solvers::solve_rotor(c, true);
+    const solvers::RotorSolution s = io::solve_case(c, true);
     if (s.trim.status != SolverStatus::converged) {
       state.SkipWithError(("free-wake trim did not converge: " + s.trim.message).c_str());
       break;

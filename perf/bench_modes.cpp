@@ -14,6 +14,7 @@
 // Run with perf/run_benchmarks.sh modes.
 #include <benchmark/benchmark.h>
 
+#include "core/io/case_models.hpp"
 #include "core/common/parallel.hpp"
 #include "core/solvers/trim.hpp"
 #include "core/structure/modes.hpp"
@@ -84,7 +85,7 @@ void BM_ElasticTrim(benchmark::State& state) {
   c.rotor.blade.modes.torsion = static_cast<int>(state.range(1));
   int iterations = 0;
   for (auto _ : state) {
-    const auto s = solvers::solve_rotor(c, true);
+    const auto s = io::solve_case(c, true);
     if (s.trim.status != SolverStatus::converged) {
       state.SkipWithError("elastic trim did not converge");
       break;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/case_models.hpp"
 #include "core/common/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/io/case_input.hpp"
@@ -45,7 +46,7 @@ void BM_TrimDefaultCase(benchmark::State& state) {
   const io::Case c = testing::model_rotor(0.15);
   int trim_iterations = 0, revolutions = 0;
   for (auto _ : state) {
-    solvers::RotorSolution s = solvers::solve_rotor(c, true);
+    solvers::RotorSolution s = io::solve_case(c, true);
     if (!trimmed(s)) {
       state.SkipWithError(("trim did not converge: " + s.trim.message).c_str());
       break;
@@ -74,7 +75,7 @@ void BM_TrimBatch(benchmark::State& state) {
   for (auto _ : state) {
     parallel_for(kBatch, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
-        converged[k] = trimmed(solvers::solve_rotor(cases[k], true)) ? 1 : 0;
+        converged[k] = trimmed(io::solve_case(cases[k], true)) ? 1 : 0;
       }
     });
     benchmark::ClobberMemory();
@@ -100,8 +101,9 @@ BENCHMARK(BM_TrimBatch)
 void BM_HarmonicBalanceRevolution(benchmark::State& state) {
   set_thread_count(1);
   const io::Case c = testing::model_rotor(0.15);
-  solvers::RotorSolver solver(c);
-  const solvers::RotorSolution s = solvers::trim_rotor(solver);
+  const io::CaseModels models = io::case_models(c);
+  solvers::RotorSolver solver(models.rotors.front());
+  const solvers::RotorSolution s = solvers::trim_rotor(solver, models.trim);
   if (!trimmed(s)) {
     state.SkipWithError("trim of the reference case did not converge");
     set_thread_count(0);

@@ -14,7 +14,7 @@
 //   BM_PrescribedWakeTrim/threads:N  one trimmed solution (CT/sigma = 0.08, beta1c = 0 with
 //                                    collective and cyclic_sin) at mu = 0.15 with
 //                                    inflow.model = prescribed_wake, rigid geometry, from a
-//                                    cold start (solvers::solve_rotor(case, true)); time per
+//                                    cold start (io::solve_case(case, true)); time per
 //                                    trim, trim iterations, circulation iterations
 //                                    (info.inflow_iterations) and geometry updates of the last
 //                                    solve (target: the whole trim < 1 s on 2 cores)
@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/case_models.hpp"
 #include "core/common/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/io/case_input.hpp"
@@ -76,7 +77,7 @@ io::Case wake_case(double mu) {
 void BM_WakeInfluence(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   set_thread_count(threads);
-  const solvers::RotorSolution s0 = solvers::solve_rotor(wake_case(0.15), true);
+  const solvers::RotorSolution s0 = io::solve_case(wake_case(0.15), true);
   if (!converged(s0) || !s0.wake.lattice) {
     state.SkipWithError(("prescribed-wake trim did not converge: " + failure(s0)).c_str());
     set_thread_count(0);
@@ -119,7 +120,7 @@ void BM_PrescribedWakeTrim(benchmark::State& state) {
   int trim_iterations = 0, circulation_iterations = 0, geometry_updates = 0;
   set_thread_count(threads);
   for (auto _ : state) {
-    solvers::RotorSolution s = solvers::solve_rotor(c, true);
+    solvers::RotorSolution s = io::solve_case(c, true);
     if (!converged(s)) {
       state.SkipWithError(("prescribed-wake trim did not converge: " + failure(s)).c_str());
       break;
@@ -154,7 +155,7 @@ void BM_PrescribedWakeHover(benchmark::State& state) {
   double CT_over_sigma = 0.0;
   set_thread_count(threads);
   for (auto _ : state) {
-    solvers::RotorSolution s = solvers::solve_rotor(c, true);
+    solvers::RotorSolution s = io::solve_case(c, true);
     if (!converged(s)) {
       state.SkipWithError(("hover trim did not converge: " + failure(s)).c_str());
       break;

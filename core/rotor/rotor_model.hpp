@@ -1,6 +1,6 @@
 #pragma once
 // The nondimensional rotor model (seed normalisation: density rho, rotor radius R, rotor speed
-// Omega), built once from the SI case at one boundary (build_rotor_model). Immutable after
+// Omega), built once from the SI case at one boundary (io::rotor_model, core/io/case_rotor_model.cpp). Immutable after
 // construction; solvers keep their buffers elsewhere.
 //
 // Units inside: lengths / R, velocities / (Omega R), time * Omega (so d/dt -> d/dpsi), section
@@ -81,8 +81,5 @@ struct RotorModel {
   // plus the fixed coning (gimballed), odd (teetering). See flap_harmonic_allowed.
   bool flap_harmonic_allowed(int n) const;
 };
-
-// Validates the case (io::validate) and converts it. Throws InputError.
-RotorModel build_rotor_model(const io::Case& c);
 
 }  // namespace rotorcraft::rotor

@@ -26,7 +26,7 @@ Eigen::Matrix3d tpp_axes(double beta1c, double beta1s) {
 }  // namespace
 
 RotorSolution RotorSolver::solution() const {
-  const auto& m = *model_;
+  const auto& m = *problem_.rotor;
   RotorSolution s;
   const int J = hb_->azimuth_steps();
   const int L = hb_->harmonics();
@@ -77,7 +77,7 @@ RotorSolution RotorSolver::solution() const {
   s.beta0 = loads_.beta0;
   s.beta1c = loads_.beta1c;
   s.beta1s = loads_.beta1s;
-  if (m.has_lag && !case_.rotor.blade.structure.given()) {  // the rigid lag degree of freedom
+  if (m.has_lag && !problem_.elastic) {  // the rigid lag degree of freedom
     const auto& b = hb_->coefficients();
     s.zeta0 = b(1, 0).real();
     s.zeta1c = 2.0 * b(1, 1).real();
@@ -123,7 +123,7 @@ RotorSolution RotorSolver::solution() const {
     }
   }
 
-  if (wake_) fill_wake_solution(s.wake);
+  problem_.inflow->report_wake(*this, inflow_state_, s.wake);
 
   if (elastic) {
     // Blade loads at ten stations from the root offset to 0.9 of the span, SI.
@@ -216,9 +216,7 @@ RotorSolution RotorSolver::solution() const {
   s.power.total = s.CP;
   s.power.induced = k * P_induced;
   s.power.profile = k * P_profile;
-  const auto& o = case_.operating;
-  const double lc = io::is_set(o.climb_speed) ? o.climb_speed / m.tip_speed : o.climb_ratio;
-  s.power.climb = lc * s.hub.CT;
+  s.power.climb = problem_.climb * s.hub.CT;
   // Parasite (propulsive) power closes the energy balance; ~ mu C_X in steady flight.
   s.power.parasite = s.CP - s.power.induced - s.power.profile - s.power.climb;
   s.figure_of_merit = s.CP > 0 && s.hub.CT > 0 ? std::pow(s.hub.CT, 1.5) / (std::sqrt(2.0) * s.CP)

@@ -1,17 +1,30 @@
 #pragma once
-// Rotor trim, seed Part II section 2.3: modified Newton-Raphson
-//     v_{n+1} = v_n + f D^-1 (M_target - M_n),
-// with D = dM/dv from finite increments (M(v) - M(v - dv)) / dv around the initial point,
-// recomputed every `jacobian_update_every` iterations and whenever a step fails to halve the
-// residual; Broyden rank-one updates in between. Wind-
-// tunnel options: thrust (C_T or C_T/sigma) with collective, 1/rev flapping with cyclic, power
-// with collective, propulsive force with shaft angle, hub moments; or no trim (fixed controls).
-// Non-convergence is a status with the residuals (TrimInfo), never an exception.
+// The wind-tunnel trim of one rotor (seed Part II section 2.3), an instance of the generic trim
+// problem (trim_problem.hpp): thrust (C_T or C_T/sigma) with collective, 1/rev flapping with
+// cyclic, power with collective, propulsive force with shaft angle, hub moments; or no trim
+// (fixed controls). And the rotor analysis of a case: the staged trim (uniform inflow, then the
+// vortex wake) and the modes that follow the trimmed collective.
+#include <vector>
+
 #include "core/common/interrupt.hpp"
-#include "core/io/case_input.hpp"
+#include "core/io/case_input.hpp"  // trim target and variable enums (moving to core/solvers)
 #include "core/solvers/rotor_solver.hpp"
+#include "core/solvers/trim_problem.hpp"
 
 namespace rotorcraft::solvers {
+
+// The trim of a case as data: targets with their values, the variables, the settings. No
+// targets: fixed controls.
+struct WindTunnelTrim {
+  std::vector<io::TrimTargetValue> targets;
+  std::vector<io::TrimVariable> variables;
+  TrimSettings settings;
+  bool active() const { return !targets.empty(); }
+};
+
+// The generic problem of a wind-tunnel trim: names, target values and the residual scales
+// (coefficients over sigma, angles in radians).
+TrimProblem wind_tunnel_problem(const WindTunnelTrim& trim, double sigma);
 
 // Where a trim starts: the operating point and, when known (n x n), the Jacobian D.
 struct TrimStart {
@@ -19,15 +32,19 @@ struct TrimStart {
   Eigen::MatrixXd jacobian;
 };
 
-// Trims `solver` as its case says (no-op for trim.type none) and returns the full solution.
-RotorSolution trim_rotor(RotorSolver& solver, const Monitor& monitor = {},
-                         const TrimStart* start = nullptr);
+// Trims `solver` (a fixed-control solve when `trim` has no targets) and returns the solution.
+RotorSolution trim_rotor(RotorSolver& solver, const WindTunnelTrim& trim,
+                         const Monitor& monitor = {}, const TrimStart* start = nullptr);
 
-// Convenience: build the solver from the case, solve with fixed controls (trim = false) or trim.
-// With a vortex-wake inflow the trim runs in stages (seed Part II section 2): uniform inflow
-// first, then the wake model from the uniform trim's controls and Jacobian; TrimInfo.stages
-// reports each stage. A failed stage stops there with its status.
-RotorSolution solve_rotor(const io::Case& c, bool trim, const Monitor& monitor = {});
+// The rotor analysis: solve with fixed controls (trim = false) or trim. With a vortex-wake
+// inflow the trim runs in the stages its inflow model names (seed Part II section 2): uniform
+// inflow first, then the prescribed wake (for the free wake), then the model itself, each from
+// the previous stage's controls and Jacobian; TrimInfo.stages reports each stage. A failed stage
+// stops there with its status. With problem.follow_trim the modes are recomputed at the
+// trimmed collective and the trim repeated until the collective moves by less than 0.1 deg (at
+// most 3 times).
+RotorSolution solve_rotor(const RotorProblem& problem, const WindTunnelTrim& trim, bool trimmed,
+                          const Monitor& monitor = {});
 
 // Value of a trim target for the present solution (target units: coefficients, degrees).
 double trim_measure(io::TrimTarget t, const RotorSolver& solver);

@@ -1,51 +1,12 @@
-// The vortex wake of a prescribed-wake solution as reported to users (WakeSolution): the
-// tip-vortex geometry behind the reference blade at every azimuth, the far-wake strengths, and
-// the velocity the wake induces at field points off the blade (seed Part I section 3.1: points
-// at the airframe, the other rotor's hub, or anywhere in the flow).
+// The velocity a solution's vortex wake induces at field points off the blade (seed Part I
+// section 3.1: points at the airframe, the other rotor's hub, or anywhere in the flow).
 #include <numbers>
 
 #include "core/common/error.hpp"
-#include "core/solvers/rotor_solver.hpp"
-#include "core/wake/blade_vortex.hpp"
+#include "core/solvers/rotor_solution.hpp"
 #include "core/wake/vortex_lattice.hpp"
 
 namespace rotorcraft::solvers {
-
-void RotorSolver::fill_wake_solution(WakeSolution& w) const {
-  const auto& o = *wake_->options;
-  const int J = o.azimuth_steps, K = o.turns * J;
-  w.present = true;
-  w.geometry = io::to_string(case_.inflow.wake.geometry);
-  w.far_wake = wake::to_string(o.far_model);
-  w.K1 = wake_->K1;
-  w.K2 = wake_->K2;
-  w.K3 = wake_->K3;
-  w.K4 = wake_->K4;
-  w.age.resize(K + 1);
-  for (int k = 0; k <= K; ++k) w.age[k] = k * 2.0 * std::numbers::pi / J;
-  w.tip_vortex.resize(static_cast<Eigen::Index>(J) * (K + 1), 3);
-  for (int l = 0; l < J; ++l) {
-    const auto nodes = wake::tip_vortex_nodes(o, l);
-    for (int k = 0; k <= K; ++k)
-      for (int c = 0; c < 3; ++c) w.tip_vortex(l * (K + 1) + k, c) = nodes[k][c];
-  }
-  w.gamma_max = gamma_used_.head(J);
-  w.flap = Eigen::Map<const Eigen::VectorXd>(o.flap.data(), static_cast<Eigen::Index>(o.flap.size()));
-  w.flap_hinge = o.flap_hinge;
-  const auto bv = wake::blade_vortex_passages(o, model_->root_cutout, 0.2);
-  w.intersection_age =
-      Eigen::Map<const Eigen::VectorXd>(bv.intersection_age.data(), J);
-  w.passages.resize(static_cast<Eigen::Index>(bv.passages.size()), 6);
-  for (std::size_t i = 0; i < bv.passages.size(); ++i) {
-    const auto& p = bv.passages[i];
-    w.passages.row(static_cast<Eigen::Index>(i)) << p.azimuth_index, p.blade, p.age, p.radius,
-        p.miss, p.angle;
-  }
-  w.circulation_iterations = wake_iterations_;
-  w.geometry_updates = wake_updates_;
-  w.lattice = wake_->options;
-  w.unknowns = gamma_used_;
-}
 
 Eigen::MatrixXd wake_induced_velocity(const RotorSolution& s, const Eigen::MatrixXd& points,
                                       int azimuth_index) {

@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "core/solvers/rotor_solution.hpp"
+#include "core/io/case_models.hpp"
 #include "core/solvers/trim.hpp"
 
 namespace py = pybind11;
@@ -151,7 +152,7 @@ void bind_solvers(py::module_& m) {
         const Monitor monitor = python_monitor(std::move(progress));  // destroyed with the GIL
         {
           py::gil_scoped_release release;
-          result = solve_rotor(c, trim, monitor);
+          result = io::solve_case(c, trim, monitor);
         }
         if (PyErr_Occurred()) throw py::error_already_set();  // from the progress callback
         if (result.info.status == SolverStatus::interrupted ||

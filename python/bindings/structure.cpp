@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "bindings.hpp"
-#include "core/structure/case_modes.hpp"
+#include "core/io/case_modes.hpp"
 
 namespace py = pybind11;
 
@@ -28,15 +28,15 @@ void bind_structure(py::module_& m) {
       .def_readonly("omega", &TorsionModes::omega)
       .def_readonly("r", &TorsionModes::r)
       .def_readonly("theta", &TorsionModes::theta);
-  py::class_<CaseModes>(m, "CaseModes")
-      .def_readonly("rotor_speed", &CaseModes::rotor_speed)
-      .def_readonly("collective", &CaseModes::collective)
-      .def_readonly("bending", &CaseModes::bending)
-      .def_readonly("torsion", &CaseModes::torsion);
-  m.def("case_modes", &case_modes, py::arg("case"), py::arg("rotor_speed") = NAN,
+  py::class_<io::CaseModes>(m, "CaseModes")
+      .def_readonly("rotor_speed", &io::CaseModes::rotor_speed)
+      .def_readonly("collective", &io::CaseModes::collective)
+      .def_readonly("bending", &io::CaseModes::bending)
+      .def_readonly("torsion", &io::CaseModes::torsion);
+  m.def("case_modes", &io::case_modes, py::arg("case"), py::arg("rotor_speed") = NAN,
         py::arg("collective") = NAN, py::call_guard<py::gil_scoped_release>(),
         "Blade modes of a case (rotor speed rad/s, collective rad; NaN: the case's own).");
-  m.def("case_rotor_speed", &case_rotor_speed, py::arg("case"));
+  m.def("case_rotor_speed", &io::case_rotor_speed, py::arg("case"));
 }
 
 }  // namespace rotorcraft::bindings

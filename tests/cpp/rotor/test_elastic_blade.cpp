@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/io/case_models.hpp"
 #include "core/rotor/elastic_blade.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "core/solvers/harmonic_balance.hpp"
@@ -53,7 +54,7 @@ TEST(ElasticBlade, RigidFlapModeReproducesTheRigidBlade) {
   // force the flap moment, and its velocities are the rigid blade's with beta = q. So the two
   // periodic solutions agree to the round-off of the two quadratures of the same inertia.
   const io::Case c = uniform_mass_case(0.3);
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const auto blade = uniform_structure(m, 50.0);
   const auto o = options(structure::RootRestraint::hinged, 0.0);
   const auto modes = structure::bending_modes(blade, m.omega, o);
@@ -93,7 +94,7 @@ TEST(ElasticBlade, HoverResponseIsTheStaticModalDeflection) {
   // three coupled modes at 10 deg collective (flap and lag both respond).
   io::Case c = uniform_mass_case(0.0);
   c.rotor.blade.root_cutout_over_R = 0.15;
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const rotor::ModalBlade three = rotor::modal_blade(
       m, uniform_structure(m, 40.0), options(structure::RootRestraint::cantilever, 10 * deg), 3);
   rotor::ElasticBladeComponent elastic(m, three);
@@ -132,7 +133,7 @@ TEST(ElasticBlade, StationMomentsByForceIntegrationEqualTheCurvature) {
   // yet resolved.
   io::Case c = uniform_mass_case(0.0);
   c.rotor.blade.root_cutout_over_R = 0.15;
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const double EI = 40.0;
   const auto blade = uniform_structure(m, EI);
   auto o = options(structure::RootRestraint::cantilever, 0.0);
@@ -176,7 +177,7 @@ TEST(ElasticBlade, ArticulatedBladeCarriesNoMomentAtItsHinge) {
   // lift with the slope, radial drag and shortening, O(w'^2)). Asserted below 1 % of the
   // centrifugal moment about the hinge (measured 0.3 %).
   const io::Case c = uniform_mass_case(0.3);
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const auto blade = uniform_structure(m, 50.0);
   const int n = 6;
   auto o = options(structure::RootRestraint::hinged, 0.0);

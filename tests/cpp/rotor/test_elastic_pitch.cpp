@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/io/case_models.hpp"
 #include "core/rotor/elastic_blade.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "core/solvers/harmonic_balance.hpp"
@@ -31,7 +32,7 @@ io::Case uniform_mass_case() {
 // I_f = int I_theta dr and omega_theta^2 = K_theta / I_f + 1 (per rev^2).
 TEST(ElasticPitch, RigidPitchAndFlapWithCgOffsetAreJohnsonsEquations) {
   const io::Case c = uniform_mass_case();
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const double R = m.radius, mass = 0.5, xI = 0.004, I_theta = mass * xI * xI + 2e-5;
   auto blade = structure::uniform_blade(R, mass, 50.0, 5e4, 10.0, I_theta);
   blade.sections.cg = {xI, xI};
@@ -74,7 +75,7 @@ TEST(ElasticPitch, KinematicCouplingLoadsTheTwistInertia) {
   // load the rigid pitch: M_pb = K_pb = -I_f tan(delta3) (the blade's own twist inertia).
   io::Case c = uniform_mass_case();
   c.rotor.hub.delta3_deg = 30.0;
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   auto blade = structure::uniform_blade(m.radius, 0.5, 50.0, 5e4, 10.0, 1e-4);
   structure::BendingModeOptions o;
   o.root = structure::RootRestraint::hinged;
@@ -104,7 +105,7 @@ TEST(ElasticPitch, LagDamperMomentIsLimited) {
   c.rotor.hub.lag_hinge_over_R = 0.05;
   c.rotor.hub.flap_hinge_over_R = 0.05;
   c.rotor.hub.lag_damper = 5.0;
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   auto blade = structure::uniform_blade(m.radius, 0.5, 50.0, 5e2, 10.0, 1e-4);
   structure::BendingModeOptions o;
   o.root = structure::RootRestraint::hinged;
@@ -144,7 +145,7 @@ TEST(ElasticPitch, HarmonicBalanceMatchesTimeIntegration) {
   // an O((pi / J)^2) = 2e-3 representation error of the forcing (measured 0.04-0.15 %).
   io::Case c = uniform_mass_case();
   c.rotor.hub.delta3_deg = 15.0;
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const double xI = 0.002;
   auto blade = structure::uniform_blade(m.radius, 0.5, 60.0, 3e3, 15.0, 0.5 * xI * xI + 3e-5,
                                         -8.0 * std::numbers::pi / 180.0);

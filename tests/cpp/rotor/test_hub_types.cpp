@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/io/case_models.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "core/solvers/trim.hpp"
 #include "tests/cpp/support/cases.hpp"
@@ -30,10 +31,10 @@ TEST(HubTypes, GimbalFlapsLikeACentralHingeAtItsOwnConing) {
   // A gimballed rotor tilts like a central-hinge articulated rotor whose coning equals the
   // precone; they differ only in the harmonics the gimbal cannot carry (0 and 3/rev for N = 3).
   io::Case art = forward_flight_case(3, io::HubType::articulated, 0.0);
-  const auto a = solvers::solve_rotor(art, false);
+  const auto a = io::solve_case(art, false);
   ASSERT_EQ(a.info.status, SolverStatus::converged);
   io::Case gim = forward_flight_case(3, io::HubType::gimballed, a.beta0 / deg);
-  const auto g = solvers::solve_rotor(gim, false);
+  const auto g = io::solve_case(gim, false);
   ASSERT_EQ(g.info.status, SolverStatus::converged);
   EXPECT_NEAR(g.beta0, a.beta0, 1e-12);  // the coning is the precone, exactly
   // Harmonic 0 and 3 of the gimbal degree of freedom are zero, 1, 2, 4, 5 carried.
@@ -48,7 +49,7 @@ TEST(HubTypes, GimbalFlapsLikeACentralHingeAtItsOwnConing) {
 
 TEST(HubTypes, TeeterCarriesOnlyOddHarmonics) {
   io::Case c = forward_flight_case(2, io::HubType::teetering, 2.5);
-  const auto s = solvers::solve_rotor(c, false);
+  const auto s = io::solve_case(c, false);
   ASSERT_EQ(s.info.status, SolverStatus::converged);
   EXPECT_NEAR(s.beta0, 2.5 * deg, 1e-12);
   for (int n = 0; n < s.dof_harmonics.cols(); n += 2) EXPECT_EQ(std::abs(s.dof_harmonics(0, n)), 0.0);
@@ -60,7 +61,7 @@ TEST(HubTypes, TeeterSpringStiffensTheRotor) {
   // A teeter spring K_T acts on the two-blade inertia 2 I: nu^2 = 1 + K_T / (2 I Omega^2).
   io::Case c = forward_flight_case(2, io::HubType::teetering, 0.0);
   c.rotor.hub.flap_spring = 2000.0;
-  const auto m = rotor::build_rotor_model(c);
+  const auto m = io::build_rotor_model(c);
   const double I = m.flap.inertia * m.density * std::pow(m.radius, 5);
   EXPECT_NEAR(m.flap.nu2, 1.0 + 2000.0 / (2.0 * I * m.omega * m.omega), 1e-12);
 }
@@ -71,9 +72,9 @@ TEST(HubTypes, LagDegreeOfFreedomBalancesTheTorque) {
   c.rotor.hub.lag_hinge_over_R = 0.05;
   c.rotor.hub.lag = true;
   c.rotor.hub.lag_damper = 0.5;
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   ASSERT_EQ(s.trim.status, SolverStatus::converged) << s.trim.message;
-  const auto m = rotor::build_rotor_model(c);
+  const auto m = io::build_rotor_model(c);
   // Mean lag equation: nu^2 zeta_0 = (1/I*) < int (r - e) F_x dr >, since < beta beta' > = 0
   // for periodic flapping and < zeta' > = 0.
   double moment = 0;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/io/case_models.hpp"
 #include "core/common/error.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "tests/cpp/support/cases.hpp"
@@ -19,7 +20,7 @@ namespace {
 constexpr double kExact = 1e-12;
 
 TEST(RotorModel, ModelRotorSolidityAndLockNumber) {
-  const RotorModel m = build_rotor_model(testing::model_rotor());
+  const RotorModel m = io::build_rotor_model(testing::model_rotor());
   // Seed Part II section 4 gives sigma = 0.0891 (3 significant digits; 4 x 0.0582 / (pi 0.832)
   // = 0.08907), so 1e-3 relative is the precision of the published figure.
   EXPECT_NEAR(m.sigma, 0.0891, 1e-3 * 0.0891);
@@ -41,7 +42,7 @@ TEST(RotorModel, LockNumberFromMassPerLength) {
   const double m_per_length = 3.0 * c.environment.density * 5.73 * 0.0582 * 0.832 / gamma;
   c.rotor.blade.lock_number = io::unset;
   c.rotor.blade.mass_per_length = io::RadialTable::constant(m_per_length);
-  const RotorModel m = build_rotor_model(c);
+  const RotorModel m = io::build_rotor_model(c);
   EXPECT_NEAR(m.lock_number, gamma, kExact * gamma);
   EXPECT_NEAR(m.flap.nu2, 1.0, kExact);
 }
@@ -52,7 +53,7 @@ TEST(RotorModel, ArticulatedFlapFrequencyWithHingeOffset) {
   for (double e : {0.0, 0.05, 0.1}) {
     io::Case c = testing::model_rotor();
     c.rotor.hub.flap_hinge_over_R = e;
-    const RotorModel m = build_rotor_model(c);
+    const RotorModel m = io::build_rotor_model(c);
     EXPECT_NEAR(m.flap.nu2, 1.0 + 1.5 * e / (1.0 - e), kExact) << "e " << e;
     EXPECT_DOUBLE_EQ(m.flap.e, e);
     EXPECT_NEAR(m.flap.spring, 0.0, kExact);
@@ -60,7 +61,7 @@ TEST(RotorModel, ArticulatedFlapFrequencyWithHingeOffset) {
     // Same closed form from a uniform mass distribution (mass integrals, not the Lock shortcut).
     c.rotor.blade.lock_number = io::unset;
     c.rotor.blade.mass_per_length = io::RadialTable::constant(0.5);
-    EXPECT_NEAR(build_rotor_model(c).flap.nu2, 1.0 + 1.5 * e / (1.0 - e), kExact) << "e " << e;
+    EXPECT_NEAR(io::build_rotor_model(c).flap.nu2, 1.0 + 1.5 * e / (1.0 - e), kExact) << "e " << e;
   }
 }
 
@@ -72,14 +73,14 @@ TEST(RotorModel, ArticulatedLagFrequencyWithHingeOffset) {
       c.rotor.hub.lag = true;
       c.rotor.hub.lag_hinge_over_R = e;
       c.rotor.hub.flap_hinge_over_R = flap_e;
-      const RotorModel m = build_rotor_model(c);
+      const RotorModel m = io::build_rotor_model(c);
       ASSERT_TRUE(m.has_lag);
       EXPECT_NEAR(m.lag.nu2, 1.5 * e / (1.0 - e), kExact) << "e " << e << " flap e " << flap_e;
       EXPECT_NEAR(m.lag.spring, 0.0, kExact);
       EXPECT_DOUBLE_EQ(m.lag.e, e);
       c.rotor.blade.lock_number = io::unset;
       c.rotor.blade.mass_per_length = io::RadialTable::constant(0.5);
-      EXPECT_NEAR(build_rotor_model(c).lag.nu2, 1.5 * e / (1.0 - e), kExact) << "e " << e;
+      EXPECT_NEAR(io::build_rotor_model(c).lag.nu2, 1.5 * e / (1.0 - e), kExact) << "e " << e;
     }
   }
 }
@@ -93,7 +94,7 @@ TEST(RotorModel, HingelessFlapFrequencyReproduced) {
       c.rotor.hub.type = io::HubType::hingeless;
       c.rotor.hub.flap_hinge_over_R = e;
       c.rotor.hub.flap_frequency_per_rev = nu;
-      const RotorModel m = build_rotor_model(c);
+      const RotorModel m = io::build_rotor_model(c);
       EXPECT_NEAR(m.flap.nu2, nu * nu, kExact) << "e " << e << " nu " << nu;
       EXPECT_NEAR(m.flap.spring, nu * nu - 1.0 - 1.5 * e / (1.0 - e), kExact);
     }
@@ -108,7 +109,7 @@ TEST(RotorModel, FlapSpringAddsToFrequency) {
   const double I = 5.73 * (0.0582 / 0.832) / 5.80 * c.environment.density * std::pow(0.832, 5);
   const double spring_per_rev2 = 0.2;
   c.rotor.hub.flap_spring = spring_per_rev2 * I * omega * omega;
-  const RotorModel m = build_rotor_model(c);
+  const RotorModel m = io::build_rotor_model(c);
   EXPECT_NEAR(m.flap.spring, spring_per_rev2, kExact);
   EXPECT_NEAR(m.flap.nu2, 1.0 + spring_per_rev2, kExact);
 }
@@ -119,7 +120,7 @@ TEST(RotorModel, GaussPointsOnLiftingSpanAndTip) {
   c.rotor.blade.tip_loss = 0.97;
   c.solution.radial_points = 16;
   c.solution.tip_points = 2;
-  const RotorModel m = build_rotor_model(c);
+  const RotorModel m = io::build_rotor_model(c);
   ASSERT_EQ(m.points.size(), 18u);
   double lifting_span = 0.0, tip_span = 0.0;
   for (std::size_t i = 0; i < m.points.size(); ++i) {
@@ -155,7 +156,7 @@ TEST(RotorModel, LagWithoutRestoringMomentIsRejected) {
   c.rotor.hub.lag_hinge_over_R = 0.0;
   c.rotor.hub.lag_spring = 0.0;
   try {
-    build_rotor_model(c);
+    io::build_rotor_model(c);
     FAIL() << "expected InputError for a lag DOF with no offset and no spring";
   } catch (const InputError& err) {
     EXPECT_NE(std::string(err.what()).find("rotor.hub"), std::string::npos) << err.what();
@@ -163,7 +164,7 @@ TEST(RotorModel, LagWithoutRestoringMomentIsRejected) {
   }
   // A lag spring alone makes it valid.
   c.rotor.hub.lag_spring = 100.0;
-  const RotorModel m = build_rotor_model(c);
+  const RotorModel m = io::build_rotor_model(c);
   EXPECT_GT(m.lag.nu2, 0.0);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/io/case_models.hpp"
 #include "core/rotor/rigid_blade.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "core/solvers/harmonic_balance.hpp"
@@ -41,7 +42,7 @@ BladeSetup stalled_case(int J, int L) {
   c.rotor.blade.root_cutout_over_R = 0.1;
   c.solution.azimuth_steps = J;
   c.solution.harmonics = L;
-  BladeSetup s{rotor::build_rotor_model(c), {}, {}, {}};
+  BladeSetup s{io::build_rotor_model(c), {}, {}, {}};
   s.flight.mu_x = 0.4;
   s.flight.mu_z = -0.4 * std::sin(6.0 * deg);  // shaft tilted aft 6 deg: windmill-like inflow
   s.controls = {14.0 * deg, 0.0, -6.0 * deg};
@@ -150,7 +151,7 @@ TEST(HarmonicBalance, ClassicalBladeMatchesTimeIntegration) {
   for (double mu : {0.0, 0.1, 0.2, 0.3}) {
     io::Case c = testing::classical_blade(mu);
     c.solution.azimuth_steps = 72;
-    BladeSetup s{rotor::build_rotor_model(c), {}, {}, {}};
+    BladeSetup s{io::build_rotor_model(c), {}, {}, {}};
     s.flight.mu_x = mu;
     s.controls = {8.0 * deg, 1.0 * deg, -2.0 * deg};
     s.inflow.lambda_i = 0.05;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/io/case_models.hpp"
 #include "core/common/error.hpp"
 #include "core/solvers/trim.hpp"
 #include "tests/cpp/support/cases.hpp"
@@ -18,7 +19,7 @@ constexpr double deg = std::numbers::pi / 180.0;
 TEST(Trim, ModelRotorReachesThrustAndFlappingTargets) {
   for (double mu : {0.0, 0.05, 0.15, 0.3}) {
     io::Case c = testing::model_rotor(mu);
-    const auto s = solvers::solve_rotor(c, true);
+    const auto s = io::solve_case(c, true);
     ASSERT_EQ(s.trim.status, SolverStatus::converged) << "mu " << mu << ": " << s.trim.message;
     // trim.tolerance = 1e-5 applies to C_T/sigma and to angles in radians.
     EXPECT_NEAR(s.hub.CT / s.sigma, 0.08, 1e-5) << "mu " << mu;
@@ -32,7 +33,7 @@ TEST(Trim, PowerWithCollective) {
   io::Case c = testing::model_rotor(0.15);
   c.trim.targets = {{io::TrimTarget::CP_over_sigma, 0.004}};
   c.trim.variables = {io::TrimVariable::collective};
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   ASSERT_EQ(s.trim.status, SolverStatus::converged) << s.trim.message;
   EXPECT_NEAR(s.CP / s.sigma, 0.004, 1e-5);
 }
@@ -44,7 +45,7 @@ TEST(Trim, ShaftAngleForPropulsiveForce) {
                     {io::TrimTarget::beta1c_deg, 0.0}};
   c.trim.variables = {io::TrimVariable::collective, io::TrimVariable::shaft_angle,
                       io::TrimVariable::cyclic_sin};
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   ASSERT_EQ(s.trim.status, SolverStatus::converged) << s.trim.message;
   EXPECT_NEAR(s.CX / s.sigma, 0.005, 1e-5);
   // A propulsive rotor with its tip-path plane kept at the shaft must tilt forward (negative).
@@ -58,7 +59,7 @@ TEST(Trim, ThreeTargetsWithBothCyclics) {
                     {io::TrimTarget::beta1s_deg, 0.0}};
   c.trim.variables = {io::TrimVariable::collective, io::TrimVariable::cyclic_sin,
                       io::TrimVariable::cyclic_cos};
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   ASSERT_EQ(s.trim.status, SolverStatus::converged) << s.trim.message;
   EXPECT_NEAR(s.beta1s, 0.0, 1e-5);
   EXPECT_NEAR(s.beta1c, 0.0, 1e-5);
@@ -71,7 +72,7 @@ TEST(Trim, UnreachableThrustIsAStatusNotACrash) {
   io::Case c = testing::model_rotor(0.3);
   c.trim.targets = {{io::TrimTarget::CT_over_sigma, 0.4}, {io::TrimTarget::beta1c_deg, 0.0}};
   c.trim.max_iterations = 15;
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   EXPECT_NE(s.trim.status, SolverStatus::converged);
   EXPECT_FALSE(s.trim.message.empty());
   ASSERT_EQ(s.trim.residuals.size(), 2);
@@ -85,12 +86,12 @@ TEST(Trim, VariablesThatDoNotControlTheTargetsAreSingular) {
   // are the same physical quantity.
   c.trim.targets = {{io::TrimTarget::CT, 0.007}, {io::TrimTarget::CT_over_sigma, 0.08}};
   c.trim.variables = {io::TrimVariable::collective, io::TrimVariable::cyclic_cos};
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   EXPECT_EQ(s.trim.status, SolverStatus::singular) << to_string(s.trim.status);
 }
 
 TEST(Trim, HoverEnergyBalanceAndFigureOfMerit) {
-  const auto s = solvers::solve_rotor(testing::model_rotor(0.0), true);
+  const auto s = io::solve_case(testing::model_rotor(0.0), true);
   ASSERT_EQ(s.trim.status, SolverStatus::converged);
   // In hover there is no propulsive work: induced + profile power must close the balance. The
   // closure error is the lowest-order velocity u_T = r against the coned blade's moment arm
@@ -104,7 +105,7 @@ TEST(Trim, HoverEnergyBalanceAndFigureOfMerit) {
 }
 
 TEST(Trim, ForwardFlightParasitePowerIsPropulsiveWork) {
-  const auto s = solvers::solve_rotor(testing::model_rotor(0.2), true);
+  const auto s = io::solve_case(testing::model_rotor(0.2), true);
   ASSERT_EQ(s.trim.status, SolverStatus::converged);
   // P_parasite = C_P - P_induced - P_profile closes the energy balance; it must equal the work
   // of the propulsive force mu C_X (energy conservation), to a few percent of C_P (the induced
@@ -116,9 +117,9 @@ TEST(Trim, ClockwiseRotorMirrorsLateralLoads) {
   io::Case c = testing::model_rotor(0.2);
   c.trim.type = io::TrimType::none;
   c.controls = {12.0, 1.0, -3.0};
-  const auto ccw = solvers::solve_rotor(c, false);
+  const auto ccw = io::solve_case(c, false);
   c.rotor.rotation = io::Rotation::clockwise;
-  const auto cw = solvers::solve_rotor(c, false);
+  const auto cw = io::solve_case(c, false);
   EXPECT_NEAR(cw.hub.CT, ccw.hub.CT, 1e-12);
   EXPECT_NEAR(cw.hub.CH, ccw.hub.CH, 1e-12);
   EXPECT_NEAR(cw.hub.CY, -ccw.hub.CY, 1e-12);
@@ -131,7 +132,7 @@ TEST(Trim, ClockwiseRotorMirrorsLateralLoads) {
 TEST(Trim, HubFiltersAllButMultiplesOfN) {
   io::Case c = testing::model_rotor(0.3);
   c.solution.azimuth_steps = 48;
-  const auto s = solvers::solve_rotor(c, true);
+  const auto s = io::solve_case(c, true);
   // The hub history of a 4-bladed rotor is periodic with 90 deg: shifting by J/4 points
   // reproduces it (all blades identical).
   const auto& h = s.hub.history;

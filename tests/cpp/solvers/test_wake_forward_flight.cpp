@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/io/case_models.hpp"
 #include "core/solvers/trim.hpp"
 #include "tests/cpp/support/cases.hpp"
 
@@ -47,9 +48,9 @@ TEST(WakeForwardFlight, LongitudinalGradientAndLateralFlappingAgainstClassicalMo
     // 7.5 deg steps: the fitted gradient changes by 3 % from 15 deg to 7.5 deg at mu = 0.3
     // (0.686 -> 0.708), so the finer step keeps the comparison off the discretisation error.
     c.solution.azimuth_steps = 48;
-    const auto uniform = solvers::solve_rotor(c, true);
+    const auto uniform = io::solve_case(c, true);
     c.inflow.model = io::InflowModel::prescribed_wake;
-    const auto wake = solvers::solve_rotor(c, true);
+    const auto wake = io::solve_case(c, true);
     ASSERT_EQ(uniform.trim.status, SolverStatus::converged);
     ASSERT_EQ(wake.trim.status, SolverStatus::converged) << wake.trim.message;
     ASSERT_EQ(wake.trim.stages.size(), 2u);  // uniform stage, then the wake

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/io/case_models.hpp"
 #include "core/common/error.hpp"
 #include "core/solvers/trim.hpp"
 #include "tests/cpp/support/cases.hpp"
@@ -25,7 +26,7 @@ io::Case hover_wake_case(int far_turns) {
 }
 
 TEST(WakeInflow, HoverRigidWakeConvergesToANonuniformInflow) {
-  const auto s = solvers::solve_rotor(hover_wake_case(30), false);
+  const auto s = io::solve_case(hover_wake_case(30), false);
   ASSERT_EQ(s.info.status, SolverStatus::converged) << s.info.message;
   EXPECT_GT(s.hub.CT, 0.0);
   EXPECT_GT(s.lambda_i_mean, 0.0);
@@ -38,8 +39,8 @@ TEST(WakeInflow, HoverRigidWakeConvergesToANonuniformInflow) {
 }
 
 TEST(WakeInflow, FarWakeRaisesTheInducedVelocity) {
-  const auto far = solvers::solve_rotor(hover_wake_case(30), false);
-  const auto near = solvers::solve_rotor(hover_wake_case(0), false);
+  const auto far = io::solve_case(hover_wake_case(30), false);
+  const auto near = io::solve_case(hover_wake_case(0), false);
   ASSERT_EQ(far.info.status, SolverStatus::converged);
   ASSERT_EQ(near.info.status, SolverStatus::converged);
   EXPECT_GT(far.lambda_i_mean, near.lambda_i_mean * 1.05);
@@ -49,7 +50,7 @@ TEST(WakeInflow, FarWakeRaisesTheInducedVelocity) {
 TEST(WakeInflow, WakeNeedsAzimuthStepsMultipleOfBlades) {
   io::Case c = hover_wake_case(0);
   c.solution.azimuth_steps = 30;  // not a multiple of 4
-  EXPECT_THROW(solvers::solve_rotor(c, false), InputError);
+  EXPECT_THROW(io::solve_case(c, false), InputError);
 }
 
 }  // namespace

@@ -1,29 +1,29 @@
-#include "core/structure/case_modes.hpp"
+#include "core/io/case_modes.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "core/common/error.hpp"
 
-namespace rotorcraft::structure {
+namespace rotorcraft::io {
 
 constexpr double deg = std::numbers::pi / 180.0;
 
-double case_rotor_speed(const io::Case& c) {
+double case_rotor_speed(const Case& c) {
   const auto& r = c.rotor;
-  if (io::is_set(r.omega)) return r.omega;
-  if (io::is_set(r.rpm)) return r.rpm * 2.0 * std::numbers::pi / 60.0;
+  if (is_set(r.omega)) return r.omega;
+  if (is_set(r.rpm)) return r.rpm * 2.0 * std::numbers::pi / 60.0;
   return r.tip_speed / r.radius;
 }
 
-BladeStructure blade_structure(const io::Case& c) {
+structure::BladeStructure blade_structure(const Case& c) {
   const auto& s = c.rotor.blade.structure;
   require(s.given(), "rotor.blade.structure", "(not given)",
           "a structural section table {r_over_R, mass_per_length, EI_flap, EI_lag, GJ, ...} "
           "for the elastic blade");
   const double R = c.rotor.radius;
   const auto& bl = c.rotor.blade;
-  BladeStructure b;
+  structure::BladeStructure b;
   b.radius = R;
   b.structural_damping = s.structural_damping;
   const std::size_t n = s.r_over_R.size();
@@ -46,56 +46,56 @@ BladeStructure blade_structure(const io::Case& c) {
   return b;
 }
 
-BendingModeOptions bending_options(const io::Case& c, double collective) {
+structure::BendingModeOptions bending_options(const Case& c, double collective) {
   const auto& h = c.rotor.hub;
   const double R = c.rotor.radius;
-  BendingModeOptions o;
+  structure::BendingModeOptions o;
   o.collective = collective;
   o.basis_functions = c.rotor.blade.modes.basis_functions;
   switch (h.type) {
-    case io::HubType::articulated:
+    case HubType::articulated:
       // Hinged in flap; in lag only with the lag degree of freedom (rotor.hub.lag), as the
       // rigid blade: without it the blade is held in lag at the lag-hinge offset.
-      o.root = RootRestraint::hinged;
-      if (!h.lag) o.lag_root = RootRestraint::cantilever;
+      o.root = structure::RootRestraint::hinged;
+      if (!h.lag) o.lag_root = structure::RootRestraint::cantilever;
       o.flap_offset = h.flap_hinge_over_R * R;
       o.lag_offset = h.lag_hinge_over_R * R;
       o.flap_spring = h.flap_spring;
       o.lag_spring = h.lag_spring;
       break;
-    case io::HubType::hingeless:
-      o.root = RootRestraint::cantilever;
+    case HubType::hingeless:
+      o.root = structure::RootRestraint::cantilever;
       o.flap_offset = o.lag_offset = h.flap_hinge_over_R * R;
       break;
-    case io::HubType::gimballed:
-    case io::HubType::teetering:
-      o.root = RootRestraint::cantilever;
+    case HubType::gimballed:
+    case HubType::teetering:
+      o.root = structure::RootRestraint::cantilever;
       o.flap_offset = o.lag_offset = 0.0;
       break;
   }
   return o;
 }
 
-TorsionModeOptions torsion_options(const io::Case& c) {
+structure::TorsionModeOptions torsion_options(const Case& c) {
   const auto& h = c.rotor.hub;
-  TorsionModeOptions o;
-  o.offset = (io::is_set(h.pitch_bearing_over_R) ? h.pitch_bearing_over_R : h.flap_hinge_over_R) *
+  structure::TorsionModeOptions o;
+  o.offset = (is_set(h.pitch_bearing_over_R) ? h.pitch_bearing_over_R : h.flap_hinge_over_R) *
              c.rotor.radius;
-  o.control_stiffness = io::is_set(h.control_stiffness) ? h.control_stiffness : -1.0;
+  o.control_stiffness = is_set(h.control_stiffness) ? h.control_stiffness : -1.0;
   o.basis_functions = c.rotor.blade.modes.basis_functions;
   return o;
 }
 
-CaseModes case_modes(const io::Case& c, double rotor_speed, double collective) {
+CaseModes case_modes(const Case& c, double rotor_speed, double collective) {
   CaseModes out;
   out.rotor_speed = std::isnan(rotor_speed) ? case_rotor_speed(c) : rotor_speed;
   const auto& mi = c.rotor.blade.modes;
   out.collective = !std::isnan(collective) ? collective
-                   : io::is_set(mi.collective_deg) ? mi.collective_deg * deg
+                   : is_set(mi.collective_deg) ? mi.collective_deg * deg
                                                    : c.controls.collective_deg * deg;
-  const BladeStructure b = blade_structure(c);
+  const structure::BladeStructure b = blade_structure(c);
   const auto& m = c.rotor.blade.modes;
-  BendingModes all = bending_modes(b, out.rotor_speed, bending_options(c, out.collective));
+  structure::BendingModes all = structure::bending_modes(b, out.rotor_speed, bending_options(c, out.collective));
   const int nb = std::min<int>(m.bending, static_cast<int>(all.omega.size()));
   auto keep = [](Eigen::MatrixXd& x, int n) { x = x.leftCols(n).eval(); };
   all.omega = all.omega.head(nb).eval();
@@ -105,7 +105,7 @@ CaseModes case_modes(const io::Case& c, double rotor_speed, double collective) {
     keep(*x, nb);
   out.bending = std::move(all);
   if (m.torsion > 0 && !c.rotor.blade.structure.polar_inertia.empty()) {
-    TorsionModes t = torsion_modes(b, torsion_options(c));
+    structure::TorsionModes t = structure::torsion_modes(b, torsion_options(c));
     const int nt = std::min<int>(m.torsion, static_cast<int>(t.omega.size()));
     t.omega = t.omega.head(nt).eval();
     keep(t.theta, nt);
@@ -115,4 +115,4 @@ CaseModes case_modes(const io::Case& c, double rotor_speed, double collective) {
   return out;
 }
 
-}  // namespace rotorcraft::structure
+}  // namespace rotorcraft::io

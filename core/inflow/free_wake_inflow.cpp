@@ -1,0 +1,89 @@
+// Free vortex wake (inflow.model = free_wake; seed Part I section 3.2): the tip-vortex geometry
+// relaxed along the characteristics or integrated along the wake age for the present
+// circulation (core/wake/free_wake.hpp), from the last free geometry or the prescribed start;
+// done when successive free geometries differ by less than 5 x the free-wake tolerance.
+#include <cmath>
+#include <string>
+
+#include "core/inflow/vortex_wake_inflow.hpp"
+#include "core/wake/free_wake.hpp"
+
+namespace rotorcraft::inflow {
+namespace {
+
+class FreeWakeInflow final : public VortexWakeInflow {
+ public:
+  explicit FreeWakeInflow(const InflowSettings& s) : VortexWakeInflow(s, true) {}
+  std::string_view name() const override { return "free_wake"; }
+  std::vector<std::shared_ptr<const InflowModel>> trim_stages() const override {
+    return {make_inflow_model("uniform", settings_),
+            make_inflow_model("prescribed_wake", settings_)};
+  }
+
+ protected:
+  bool update_geometry(RotorCoupling& rotor, InflowState& state, double CT, double lambda_i,
+                       const Monitor& monitor, SolveInfo& info) const override {
+    const auto& w = settings_.wake;
+    // Held during the trim's Jacobian increments; frozen once computed if the case asks.
+    if (state.hold_geometry || (w.freeze_geometry && state.wake->options->tip_nodes)) {
+      info.status = SolverStatus::converged;
+      return true;
+    }
+    wake::LatticeOptions start = *state.wake->options;
+    start.flap = rotor.flap_angles();  // the blade tip where the vortex leaves, this solution's
+    const int J = start.azimuth_steps;
+    const std::vector<double> far(state.gamma_used.data(), state.gamma_used.data() + J);
+    const bool age = w.solver == io::FreeWakeSolver::age_integration;
+    const wake::FreeWakeResult fr =
+        age ? wake::integrate_tip_vortex_age(start, far, w.age_integration, monitor)
+            : wake::relax_tip_vortex(start, far, w.relaxation, monitor);
+    info.free_wake_iterations += fr.iterations;
+    info.free_wake_history.insert(info.free_wake_history.end(), fr.history.begin(),
+                                  fr.history.end());
+    info.free_wake_interactions += fr.interactions;
+    if (fr.status != SolverStatus::converged) {
+      // Reported at once (a geometry that does not settle would otherwise be relaxed again
+      // at every geometry update and trim iteration).
+      info.status = fr.status;
+      info.wake_geometry_failed = true;
+      const double last = fr.history.empty() ? NAN : fr.history.back();
+      const int iterations = age ? w.age_integration.max_iterations : w.relaxation.max_iterations;
+      info.message = fr.status == SolverStatus::interrupted ? "interrupted"
+                     : fr.status == SolverStatus::diverged
+                         ? "free-wake geometry diverged"
+                         : std::string(age ? "free-wake age integration" : "free-wake relaxation") +
+                               " did not converge in inflow.wake.free_iterations = " +
+                               std::to_string(iterations) + (age ? " iterations" : " sweeps") +
+                               " (last rms node change " + std::to_string(last) + " R)";
+      return true;
+    }
+    double change2 = 0.0;
+    const int K = start.turns * J;
+    for (int l = 0; l < J; ++l)
+      for (int kk = 0; kk <= K; ++kk) {
+        const auto a = wake::tip_node(start, l, kk);
+        const auto& b = (*fr.nodes)[static_cast<std::size_t>(l) * (K + 1) + kk];
+        for (int d = 0; d < 3; ++d) change2 += (a[d] - b[d]) * (a[d] - b[d]);
+      }
+    const double change = std::sqrt(change2 / (J * (K + 1.0)));
+    info.geometry_history.push_back(change);
+    const double tolerance = age ? w.age_integration.tolerance : w.relaxation.tolerance;
+    if (start.tip_nodes && change < 5.0 * tolerance) {
+      info.status = SolverStatus::converged;
+      return true;
+    }
+    const auto& old = *state.wake;
+    wake::PrescribedConstants k{old.K1, fr.far_K2, old.K3, old.K4};
+    state.wake = build_wake(rotor, k, CT, lambda_i, fr.nodes);
+    ++state.wake_updates;
+    return false;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const InflowModel> make_free_wake_inflow(const InflowSettings& s) {
+  return std::make_shared<FreeWakeInflow>(s);
+}
+
+}  // namespace rotorcraft::inflow

@@ -1,0 +1,34 @@
+#pragma once
+// The one translation boundary (ARCHITECTURE.md): a validated case becomes the immutable models
+// of the analysis: rotor model(s), the elastic blade's modes, the inflow model, the trim
+// problem. SI units and degrees are converted here and nowhere else; the solvers never see the
+// case. The case is validated once per translation, and the blade modes are computed once per
+// collective (the follow-trim passes reuse them).
+#include <vector>
+
+#include "core/common/interrupt.hpp"
+#include "core/io/case_input.hpp"
+#include "core/rotor/rotor_model.hpp"
+#include "core/solvers/rotor_problem.hpp"
+#include "core/solvers/trim.hpp"
+
+namespace rotorcraft::io {
+
+struct CaseModels {
+  // The rotors of the case with their installation (today one: the case's `rotor`).
+  std::vector<solvers::RotorProblem> rotors;
+  solvers::WindTunnelTrim trim;  // no targets: fixed controls
+};
+
+// Validates the case and builds its models. Throws InputError naming the key path.
+CaseModels case_models(const Case& c);
+
+// The rotor model of a case (validated first). Throws InputError.
+rotor::RotorModel build_rotor_model(const Case& c);
+// ... without validating (for a case validated already).
+rotor::RotorModel rotor_model(const Case& c);
+
+// Translate and solve: fixed controls (trim = false) or trimmed as the case says.
+solvers::RotorSolution solve_case(const Case& c, bool trim, const Monitor& monitor = {});
+
+}  // namespace rotorcraft::io

@@ -1,0 +1,54 @@
+#pragma once
+// One rotor's analysis as immutable data, built from the case at the translation boundary
+// (core/io/case_models.hpp): the rotor model, the elastic blade's modes, the discretisation,
+// the operating condition in the analysis' units, the initial controls and the inflow model.
+// The solvers never see the case. Copies share the models, so the stages of a trim, the
+// points of a sweep and the columns of a Jacobian are cheap to set up from one problem.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/inflow/inflow_model.hpp"
+#include "core/rotor/blade_component.hpp"
+#include "core/rotor/elastic_blade.hpp"
+#include "core/rotor/rotor_model.hpp"
+#include "core/solvers/harmonic_balance.hpp"
+
+namespace rotorcraft::solvers {
+
+struct OperatingPoint {
+  rotor::ControlAngles controls;
+  double shaft_angle = 0;  // rad, positive aft
+};
+
+// Where a rotor sits on the aircraft (seed Part II section 1): the hub position in body axes F
+// (x forward, y right, z down; / the aircraft's reference length, here the rotor radius), the
+// shaft orientation (rotations from the body axes, rad) and the rotor speed as a ratio of the
+// reference rotor speed. The wind-tunnel case is one rotor at the origin with its own shaft.
+struct RotorInstallation {
+  double x = 0, y = 0, z = 0;              // p_FH_F / R
+  double shaft_tilt = 0, shaft_cant = 0;   // rad: aft tilt, lateral cant of the shaft
+  double speed_ratio = 1.0;                // Omega / Omega_reference
+};
+
+struct RotorProblem {
+  std::string name;
+  std::shared_ptr<const rotor::RotorModel> rotor;
+  // Elastic blade: its modes (null for the rigid blade), and the modes at another collective
+  // (rad), computed once per collective, for rotor.blade.modes.follow_trim.
+  std::shared_ptr<const rotor::ModalBlade> elastic;
+  std::function<std::shared_ptr<const rotor::ModalBlade>(double collective)> modes_at;
+  double modes_collective = 0;    // rad, the collective of `elastic`
+  bool follow_trim = false;
+  HarmonicBalanceOptions harmonic_balance;
+  // Operating condition: the air's velocity relative to the hub, / (Omega R), horizontal (mu)
+  // and climb; steady shaft angular rates / Omega in the rotor's shaft axes (x aft, y toward
+  // psi = 90 deg).
+  double mu = 0, climb = 0;
+  double hub_rate_x = 0, hub_rate_y = 0;
+  OperatingPoint initial;
+  std::shared_ptr<const inflow::InflowModel> inflow;
+  RotorInstallation installation;
+};
+
+}  // namespace rotorcraft::solvers
