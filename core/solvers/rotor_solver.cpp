@@ -123,13 +123,13 @@ std::vector<double> RotorSolver::flap_angles() const {
 }
 
 RotorSolver::State RotorSolver::state() const {
-  return {hb_->coefficients(), hb_->last_forcing(), inflow_state_};
+  return {hb_->coefficients(), hb_->last_forcing(), blade_->inflow(), inflow_state_};
 }
 
 void RotorSolver::set_state(const State& s) {
   hb_->set_state(s.beta, s.last_forcing);
   const bool hold = inflow_state_.hold_geometry;
-  inflow_state_ = s.inflow;
+  inflow_state_ = s.inflow_state;
   inflow_state_.hold_geometry = hold;
 }
 

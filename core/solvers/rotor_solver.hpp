@@ -38,11 +38,13 @@ class RotorSolver final : public inflow::RotorCoupling {
   // it during its Jacobian increments.
   void hold_wake_geometry(bool hold) { inflow_state_.hold_geometry = hold; }
 
-  // The warm start: motion harmonics with their last forcing, and the inflow state.
+  // The warm start: motion harmonics with their last forcing, the inflow field of the last
+  // motion solution and the inflow model's state.
   struct State {
     HarmonicBalance::Harmonics beta;
     Eigen::MatrixXd last_forcing;
-    inflow::InflowState inflow;
+    rotor::InflowField inflow;
+    inflow::InflowState inflow_state;
   };
   State state() const;
   void set_state(const State& s);  // keeps the present hold_wake_geometry setting
