@@ -2,6 +2,13 @@
 // What the rotor solution needs from a blade, rigid (rigid_blade.hpp) or elastic
 // (elastic_blade.hpp): a dynamic component for the periodic solvers, plus the flight condition,
 // the motion at an azimuth, the section loads and the root loads.
+//
+// Model and state are separate: the blade component is the immutable model; the flight
+// condition, controls and inflow it is flown at are a BladeCondition value, and the forcing,
+// section and root loads are pure functions of (model, condition, psi, motion) with a caller's
+// workspace. set_condition() stores one condition for the dynamic interface's forcing (the
+// periodic solvers see a DynamicComponent with no inputs): a thin convenience, the only
+// mutation, not to be called while another thread evaluates the same component.
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -11,7 +18,7 @@
 
 #include "core/aero/section_aero.hpp"
 #include "core/rotor/rotor_model.hpp"
-#include "core/solvers/dynamic_component.hpp"
+#include "core/dynamics/dynamic_component.hpp"
 
 namespace rotorcraft::rotor {
 
@@ -102,26 +109,66 @@ inline RootLoads to_shaft_axes(double psi, const Eigen::Vector3d& force,
   return out;
 }
 
-class BladeComponent : public solvers::DynamicComponent {
+// The inputs a blade is flown at: what BladeComponent::set_condition used to mutate.
+struct BladeCondition {
+  FlightCondition flight;
+  ControlAngles controls;
+  InflowField inflow;
+};
+
+class BladeComponent : public dynamics::DynamicComponent {
  public:
-  virtual void set_condition(const FlightCondition& flight, const ControlAngles& controls,
-                             const InflowField& inflow) = 0;
-  virtual const InflowField& inflow() const = 0;
-  virtual const FlightCondition& flight() const = 0;
-  virtual const ControlAngles& controls() const = 0;
+  using DynamicComponent::forcing;
+
+  // The stored condition the dynamic interface's forcing reads (convenience; see above).
+  void set_condition(const FlightCondition& flight, const ControlAngles& controls,
+                     const InflowField& inflow) {
+    condition_ = {flight, controls, inflow};
+  }
+  void set_condition(const BladeCondition& condition) { condition_ = condition; }
+  const BladeCondition& condition() const { return condition_; }
+  const InflowField& inflow() const { return condition_.inflow; }
+  const FlightCondition& flight() const { return condition_.flight; }
+  const ControlAngles& controls() const { return condition_.controls; }
+
+  // The generalised forces g(psi, q, q') at condition c: a pure function of the model, c and the
+  // motion, with the caller's workspace (from make_workspace()). Must not allocate.
+  virtual void forcing(const BladeCondition& c, double psi, const Eigen::VectorXd& q,
+                       const Eigen::VectorXd& q_dot, dynamics::Workspace& w,
+                       Eigen::VectorXd& g) const = 0;
+  // The dynamic interface: the forcing at the stored condition (blades have no states, x empty).
+  void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+               const Eigen::VectorXd& /*x*/, dynamics::Workspace& w,
+               Eigen::VectorXd& g) const final {
+    forcing(condition_, psi, q, q_dot, w, g);
+  }
+
   // Motion from the degrees of freedom.
   virtual BladeMotion motion(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                              const Eigen::VectorXd& q_ddot) const = 0;
-  // Section loads at every radial point of the model (vel: the velocities, when wanted).
-  virtual void sections(double psi, const BladeMotion& m, std::vector<aero::SectionLoads>& loads,
+  // Section loads at every radial point of the model (vel: the velocities, when wanted), at
+  // condition c; the overload without c reads the stored condition.
+  virtual void sections(const BladeCondition& c, double psi, const BladeMotion& m,
+                        std::vector<aero::SectionLoads>& loads,
                         std::vector<SectionVelocity>* vel = nullptr) const = 0;
-  virtual RootLoads root_loads(double psi, const BladeMotion& m,
+  void sections(double psi, const BladeMotion& m, std::vector<aero::SectionLoads>& loads,
+                std::vector<SectionVelocity>* vel = nullptr) const {
+    sections(condition_, psi, m, loads, vel);
+  }
+  virtual RootLoads root_loads(const BladeCondition& c, double psi, const BladeMotion& m,
                                const std::vector<aero::SectionLoads>& loads) const = 0;
+  RootLoads root_loads(double psi, const BladeMotion& m,
+                       const std::vector<aero::SectionLoads>& loads) const {
+    return root_loads(condition_, psi, m, loads);
+  }
   // The flap angle (tip-path plane) as a combination of the degrees of freedom: beta = c . q
   // (plus the precone a gimbal or teeter hub carries).
   virtual Eigen::VectorXd flap_combination() const = 0;
   // The flap angle the degrees of freedom do not carry (precone), added to c . q.
   virtual double flap_offset() const = 0;
+
+ private:
+  BladeCondition condition_;
 };
 
 }  // namespace rotorcraft::rotor

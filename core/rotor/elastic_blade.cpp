@@ -21,6 +21,11 @@ Eigen::VectorXd entries(const Eigen::VectorXd& x, const std::vector<int>& keep) 
   return out;
 }
 
+[[noreturn]] void foreign_workspace() {
+  throw InputError("elastic blade forcing workspace", "another component's",
+                   "a workspace from this component's make_workspace()");
+}
+
 }  // namespace
 
 ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure& blade,
@@ -111,11 +116,6 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
   // (the rigid blade's gamma / 8 for the rigid flap mode), and profile-drag damping of the lag
   // part with c_d ~ 0.01.
   has_lag_motion_ = modes_.grid_v.size() > 0 && modes_.grid_v.cwiseAbs().maxCoeff() > 0.0;
-  shortening_.resize(modes_.grid_r.size());
-  shortening_rate_.resize(modes_.grid_r.size());
-  for (auto* x : {&work_w_, &work_v_, &work_ws_, &work_vs_, &work_t_, &grid_w_q_, &grid_v_q_,
-                  &grid_phi_q_})
-    x->setZero(modes_.grid_r.size());
   // The full matrix: with a hub rotation the degrees of freedom are coupled through the
   // aerodynamic damping too (a diagonal estimate lets soft blades on a gimbal diverge).
   C_ = Eigen::MatrixXd::Zero(n, n);
@@ -143,6 +143,17 @@ ElasticBladeComponent::ElasticBladeComponent(const RotorModel& model, ModalBlade
                       modes_.w.row(row).transpose() * modes_.theta.row(row);
     }
   }
+}
+
+ElasticBladeComponent::Workspace::Workspace(Eigen::Index G)
+    : shortening(G), shortening_rate(G) {
+  for (auto* x : {&force_w, &force_v, &force_ws, &force_vs, &force_t, &grid_w_q, &grid_v_q,
+                  &grid_phi_q})
+    x->setZero(G);
+}
+
+std::unique_ptr<dynamics::Workspace> ElasticBladeComponent::make_workspace() const {
+  return std::make_unique<Workspace>(modes_.grid_r.size());
 }
 
 bool ElasticBladeComponent::harmonic_allowed(int dof, int n) const {
@@ -201,15 +212,8 @@ void add_hub_rotation(ModalBlade& b, const RotorModel& model) {
   b.stiffness_matrix = K;
 }
 
-void ElasticBladeComponent::set_condition(const FlightCondition& flight,
-                                          const ControlAngles& controls,
-                                          const InflowField& inflow) {
-  flight_ = flight;
-  controls_ = controls;
-  inflow_ = inflow;
-}
-
-SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::VectorXd& q,
+SectionVelocity ElasticBladeComponent::velocity(const BladeCondition& cond, int i, double psi,
+                                                const Eigen::VectorXd& q,
                                                 const Eigen::VectorXd& q_dot) const {
   const RadialPoint& p = model_.points[static_cast<std::size_t>(i)];
   const double c = std::cos(psi), s = std::sin(psi);
@@ -218,17 +222,17 @@ SectionVelocity ElasticBladeComponent::velocity(int i, double psi, const Eigen::
   const double slope = modes_.w_slope.row(row).dot(q);
   const double v_dot = modes_.v.row(row).dot(q_dot);
   SectionVelocity v;
-  v.lambda_i = inflow_.induced(i, p.r, psi);
-  v.lambda = inflow_.mu_z + v.lambda_i;
-  const double wind_r = flight_.mu_x * c - flight_.mu_y * s;
-  const double wind_t = flight_.mu_x * s + flight_.mu_y * c;
+  v.lambda_i = cond.inflow.induced(i, p.r, psi);
+  v.lambda = cond.inflow.mu_z + v.lambda_i;
+  const double wind_r = cond.flight.mu_x * c - cond.flight.mu_y * s;
+  const double wind_t = cond.flight.mu_x * s + cond.flight.mu_y * c;
   v.u_T = p.r + wind_t + v_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + w_dot + wind_r * (slope + axis(p.r).z_slope) +
-          p.r * flight_.hub_velocity(psi);
+          p.r * cond.flight.hub_velocity(psi);
   const double elastic_twist = modes_.theta.size() ? modes_.theta.row(row).dot(q) : 0.0;
-  v.theta = elastic_twist + controls_.theta0 + p.twist + controls_.theta1c * c +
-            controls_.theta1s * s - modes_.pitch_coupling.dot(q);
+  v.theta = elastic_twist + cond.controls.theta0 + p.twist + cond.controls.theta1c * c +
+            cond.controls.theta1s * s - modes_.pitch_coupling.dot(q);
   return v;
 }
 
@@ -249,12 +253,12 @@ BladeMotion ElasticBladeComponent::motion(const Eigen::VectorXd& q, const Eigen:
   return m;
 }
 
-void ElasticBladeComponent::sections(double psi, const BladeMotion& m,
+void ElasticBladeComponent::sections(const BladeCondition& cond, double psi, const BladeMotion& m,
                                      std::vector<aero::SectionLoads>& loads,
                                      std::vector<SectionVelocity>* vel) const {
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
-    const SectionVelocity v = velocity(static_cast<int>(i), psi, m.q, m.q_dot);
+    const SectionVelocity v = velocity(cond, static_cast<int>(i), psi, m.q, m.q_dot);
     loads[i] = aero::section_loads(p, section_options_, v.theta, v.u_T, v.u_P, v.u_R);
     if (vel) (*vel)[i] = v;
   }
@@ -318,20 +322,21 @@ ElasticBladeComponent::Axis ElasticBladeComponent::axis(double r) const {
   return a;
 }
 
-double ElasticBladeComponent::cyclic_pitch(double psi) const {
-  return controls_.theta1c * std::cos(psi) + controls_.theta1s * std::sin(psi);
+double ElasticBladeComponent::cyclic_pitch(const BladeCondition& cond, double psi) {
+  return cond.controls.theta1c * std::cos(psi) + cond.controls.theta1s * std::sin(psi);
 }
 
-Eigen::Vector3d ElasticBladeComponent::gravity(double psi) const {
+Eigen::Vector3d ElasticBladeComponent::gravity(const BladeCondition& cond, double psi) const {
   // Gravity -g k_E is (g sin alpha, 0, -g cos alpha) in shaft axes tilted aft by alpha; in the
   // rotating frame (e_r, e_t, e_z) at psi (psi = 0 aft).
-  const double G = modes_.gravity, a = flight_.shaft_angle;
+  const double G = modes_.gravity, a = cond.flight.shaft_angle;
   return G * Eigen::Vector3d(std::sin(a) * std::cos(psi), -std::sin(a) * std::sin(psi),
                              -std::cos(a));
 }
 
 template <class Visit>
-void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
+void ElasticBladeComponent::for_each_force(const BladeCondition& cond, double psi,
+                                           const BladeMotion& m,
                                            const std::vector<aero::SectionLoads>& loads,
                                            Visit&& visit, bool weight) const {
   const Eigen::Index G = modes_.grid_r.size();
@@ -344,8 +349,8 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     const double f = x - static_cast<double>(j);
     return (1 - f) * shortening[j] + f * shortening[j + 1];
   };
-  const Eigen::Vector3d g = weight ? gravity(psi) : Eigen::Vector3d::Zero();
-  const double cyclic = cyclic_pitch(psi), gyro = flight_.gyroscopic(psi);
+  const Eigen::Vector3d g = weight ? gravity(cond, psi) : Eigen::Vector3d::Zero();
+  const double cyclic = cyclic_pitch(cond, psi), gyro = cond.flight.gyroscopic(psi);
   for (Eigen::Index i = 0; i < G; ++i) {
     const double w = modes_.grid_w.row(i).dot(m.q), v = modes_.grid_v.row(i).dot(m.q);
     const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
@@ -358,7 +363,7 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
     // The section's pitch and pitch acceleration (commanded, kinematic coupling, twist dofs).
     const double theta_mean = modes_.modes_collective + modes_.grid_twist[i];
     const double phi = modes_.grid_phi.row(i).dot(m.q);
-    const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
+    const double theta = cond.controls.theta0 + modes_.grid_twist[i] + cyclic + phi;
     const double phi_ddot = -cyclic + modes_.grid_phi.row(i).dot(m.q_ddot);
     // The cg, x_I aft of the elastic axis: (y, z) offset -x_I (cos theta, sin theta), its
     // acceleration from the pitch acceleration (linearised about the modes' pitch).
@@ -396,7 +401,8 @@ void ElasticBladeComponent::for_each_force(double psi, const BladeMotion& m,
   }
 }
 
-RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
+RootLoads ElasticBladeComponent::root_loads(const BladeCondition& cond, double psi,
+                                            const BladeMotion& m,
                                             const std::vector<aero::SectionLoads>& loads) const {
   // The rigid root inboard of the offset adds its centrifugal force. The hub loads are the
   // rotor's: without the blades' weight (a static load of the aircraft's mass; the blade loads
@@ -404,7 +410,8 @@ RootLoads ElasticBladeComponent::root_loads(double psi, const BladeMotion& m,
   // hub moments, as for the rigid blade.
   Eigen::Vector3d force = Eigen::Vector3d(modes_.inboard_centrifugal, 0.0, 0.0);
   Eigen::Vector3d moment = Eigen::Vector3d::Zero(), aero_moment = Eigen::Vector3d::Zero();
-  for_each_force(psi, m, loads, [&](double, const Eigen::Vector3d& pos, const Eigen::Vector3d& f,
+  for_each_force(cond, psi, m, loads, [&](double, const Eigen::Vector3d& pos,
+                                          const Eigen::Vector3d& f,
                                     bool aero, double) {
     force += f;
     (aero ? aero_moment : moment) += pos.cross(f);
@@ -427,7 +434,7 @@ ElasticBladeComponent::StationLoads ElasticBladeComponent::station_loads(
                                 ax.y + modes_.grid_v.row(nearest).dot(m.q),
                                 ax.z + modes_.grid_w.row(nearest).dot(m.q));
   StationLoads out;
-  for_each_force(psi, m, loads, [&](double ri, const Eigen::Vector3d& pos,
+  for_each_force(condition(), psi, m, loads, [&](double ri, const Eigen::Vector3d& pos,
                                     const Eigen::Vector3d& f, bool aero, double couple) {
     if (ri < r) return;
     // An interior grid point at the station itself carries half its trapezoidal weight
@@ -452,7 +459,7 @@ Eigen::Index ElasticBladeComponent::nearest_grid_point(double r) const {
 
 double ElasticBladeComponent::section_pitch(double r, double psi, const Eigen::VectorXd& q) const {
   const Eigen::Index nearest = nearest_grid_point(r);
-  return controls_.theta0 + modes_.grid_twist[nearest] + cyclic_pitch(psi) +
+  return condition().controls.theta0 + modes_.grid_twist[nearest] + cyclic_pitch(condition(), psi) +
          modes_.grid_phi.row(nearest).dot(q);
 }
 
@@ -466,15 +473,20 @@ double ElasticBladeComponent::pitch_link_moment(double psi, const BladeMotion& m
       .torsion_moment;
 }
 
-void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
-                                    const Eigen::VectorXd& q_dot, Eigen::VectorXd& g) const {
+void ElasticBladeComponent::forcing(const BladeCondition& cond, double psi,
+                                    const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+                                    dynamics::Workspace& work, Eigen::VectorXd& g) const {
+  // The caller's buffers (one workspace per thread): the component itself is not written.
+  auto* ws = dynamic_cast<Workspace*>(&work);
+  if (ws == nullptr || ws->shortening.size() != modes_.grid_r.size())
+    foreign_workspace();  // no strings built on the good path (no allocation)
   g.setZero();
   const int pitch = modes_.pitch_dof;
   double bent_blade = 0.0;  // the rigid pitch's moment of the forces on the bent blade
   const Axis at_bearing = axis(modes_.pitch_bearing);
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
-    const SectionVelocity v = velocity(static_cast<int>(i), psi, q, q_dot);
+    const SectionVelocity v = velocity(cond, static_cast<int>(i), psi, q, q_dot);
     const aero::SectionLoads s = aero::section_loads(p, section_options_, v.theta, v.u_T, v.u_P,
                                                      v.u_R);
     const Eigen::Index row = static_cast<Eigen::Index>(i);
@@ -505,27 +517,28 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
   // Coriolis force of the radial shortening rate on the lag deflection (the rigid blade's
   // -2 beta beta' in the lag equation), integrated on the structural grid.
   if (has_lag_motion_) {
-    foreshortening(q, q_dot, shortening_, shortening_rate_);
+    foreshortening(q, q_dot, ws->shortening, ws->shortening_rate);
     for (Eigen::Index i = 0; i < modes_.grid_r.size(); ++i)
-      g.noalias() += (2.0 * modes_.grid_weight[i] * modes_.grid_mass[i] * shortening_rate_[i]) *
+      g.noalias() += (2.0 * modes_.grid_weight[i] * modes_.grid_mass[i] * ws->shortening_rate[i]) *
                      modes_.grid_v.row(i).transpose();
   }
   // Section inertia on the grid (docs/theory/elastic-blade-pitch.md): root geometry, gravity, the cg
   // offset's steady and cyclic terms, and the twist dofs' propeller moment of the commanded
   // pitch (their parts linear in q are in M and K).
-  const Eigen::Vector3d grav = gravity(psi);
-  const double cyclic = cyclic_pitch(psi), gyro = flight_.gyroscopic(psi);
-  const double chi = controls_.theta0 - modes_.modes_collective + cyclic;
+  const Eigen::Vector3d grav = gravity(cond, psi);
+  const double cyclic = cyclic_pitch(cond, psi), gyro = cond.flight.gyroscopic(psi);
+  const double chi = cond.controls.theta0 - modes_.modes_collective + cyclic;
   const bool twist = modes_.grid_theta.size() > 0 && (pitch >= 0 || modes_.torsion_first >= 0);
   // Per grid point the scalar forces on the flap and lag shapes and slopes and on the twist
   // shapes, then one matrix-transpose product each (no per-point row access of the shapes).
   const Eigen::Index G = modes_.grid_r.size();
-  Eigen::VectorXd &fw = work_w_, &fv = work_v_, &fws = work_ws_, &fvs = work_vs_, &ft = work_t_;
+  Eigen::VectorXd &fw = ws->force_w, &fv = ws->force_v, &fws = ws->force_ws,
+                  &fvs = ws->force_vs, &ft = ws->force_t;
   if (pitch >= 0) {
-    grid_w_q_.noalias() = modes_.grid_w * q;
-    grid_v_q_.noalias() = modes_.grid_v * q;
+    ws->grid_w_q.noalias() = modes_.grid_w * q;
+    ws->grid_v_q.noalias() = modes_.grid_v * q;
   }
-  if (twist) grid_phi_q_.noalias() = modes_.grid_phi * q;
+  if (twist) ws->grid_phi_q.noalias() = modes_.grid_phi * q;
   for (Eigen::Index i = 0; i < G; ++i) {
     const double wgt = modes_.grid_weight[i], r = modes_.grid_r[i];
     const double mass = wgt * modes_.grid_mass[i], xI = modes_.grid_cg[i];
@@ -547,12 +560,12 @@ void ElasticBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
       fv[i] += mass * xI * (s * cyclic - std::cos(theta_mean + chi));
     }
     if (pitch >= 0 && r >= modes_.pitch_bearing) {
-      const double y = ax.y + grid_v_q_[i], z = ax.z + grid_w_q_[i];
+      const double y = ax.y + ws->grid_v_q[i], z = ax.z + ws->grid_w_q[i];
       bent_blade += mass * ((y - at_bearing.y) * up - (z - at_bearing.z) * (y + grav.y()));
     }
     if (!twist) continue;
-    const double I = wgt * modes_.grid_I_theta[i], phi = grid_phi_q_[i];
-    const double theta = controls_.theta0 + modes_.grid_twist[i] + cyclic + phi;
+    const double I = wgt * modes_.grid_I_theta[i], phi = ws->grid_phi_q[i];
+    const double theta = cond.controls.theta0 + modes_.grid_twist[i] + cyclic + phi;
     ft[i] = I * (phi + cyclic - 0.5 * std::sin(2.0 * theta));
     if (xI != 0.0)
       ft[i] += mass * xI * (s * grav.y() - c * up + r * (c * ax.z_slope - s * ax.y_slope));

@@ -124,25 +124,35 @@ void assemble_couplings(ModalBlade& b, const RotorModel& model, Eigen::MatrixXd&
 class ElasticBladeComponent : public BladeComponent {
  public:
   ElasticBladeComponent(const RotorModel& model, ModalBlade modes);
+  using BladeComponent::forcing;
+  using BladeComponent::root_loads;
+  using BladeComponent::sections;
 
-  void set_condition(const FlightCondition& flight, const ControlAngles& controls,
-                     const InflowField& inflow) override;
-  const InflowField& inflow() const override { return inflow_; }
-  const FlightCondition& flight() const override { return flight_; }
-  const ControlAngles& controls() const override { return controls_; }
+  // The forcing's buffers on the structural grid (no allocation in the forcing): one per
+  // concurrent caller, from make_workspace().
+  struct Workspace : dynamics::Workspace {
+    explicit Workspace(Eigen::Index grid_points);
+    Eigen::VectorXd shortening, shortening_rate;                  // radial shortening, rate
+    Eigen::VectorXd force_w, force_v, force_ws, force_vs, force_t;  // grid forces on the shapes
+    Eigen::VectorXd grid_w_q, grid_v_q, grid_phi_q;                 // deflections on the grid
+  };
+  std::unique_ptr<dynamics::Workspace> make_workspace() const override;
 
   int dof_count() const override { return static_cast<int>(modes_.nu2.size()); }
   const Eigen::MatrixXd& mass() const override { return M_; }
   const Eigen::MatrixXd& stiffness() const override { return K_; }
   const Eigen::MatrixXd& damping_estimate() const override { return C_; }
   const Eigen::MatrixXd* stiffness_estimate() const override { return S_.size() ? &S_ : nullptr; }
-  void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+  // Pure in (model, c, psi, q, q'); w must come from this component's make_workspace().
+  void forcing(const BladeCondition& c, double psi, const Eigen::VectorXd& q,
+               const Eigen::VectorXd& q_dot, dynamics::Workspace& w,
                Eigen::VectorXd& g) const override;
   bool harmonic_allowed(int dof, int n) const override;
 
   BladeMotion motion(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                      const Eigen::VectorXd& q_ddot) const override;
-  void sections(double psi, const BladeMotion& m, std::vector<aero::SectionLoads>& loads,
+  void sections(const BladeCondition& c, double psi, const BladeMotion& m,
+                std::vector<aero::SectionLoads>& loads,
                 std::vector<SectionVelocity>* vel = nullptr) const override;
   // Force integration (Part II section 2.2) with the lowest-order kinematics of the deflected
   // blade in the rotating frame (e_r, e_t toward the rotation, e_z up): position (r, v, w),
@@ -152,7 +162,7 @@ class ElasticBladeComponent : public BladeComponent {
   // F_z n - F_x t + F_r u in the section's axes tilted by the slopes (u along (1, dv/dr, dw/dr),
   // n normal to it in the flap plane, t toward the leading edge), so that the rigid flap mode
   // gives the rigid blade's thrust; the blade inboard of the offset adds its centrifugal force.
-  RootLoads root_loads(double psi, const BladeMotion& m,
+  RootLoads root_loads(const BladeCondition& c, double psi, const BladeMotion& m,
                        const std::vector<aero::SectionLoads>& loads) const override;
   // The undeformed tip's flap angle about the flap root (precone, droop), added to c . q.
   double flap_offset() const override;
@@ -160,7 +170,7 @@ class ElasticBladeComponent : public BladeComponent {
   // The moment about the feathering axis at the pitch bearing that the control system reacts
   // (pitch-link moment, nose-up positive, / (rho Omega^2 R^5)): with a flexible control system
   // the restoring moment K_theta p_d + C_theta p_d'; with a rigid one, by force integration (the
-  // station torsion moment at the bearing).
+  // station torsion moment at the bearing). This and the two below: at the stored condition.
   double pitch_link_moment(double psi, const BladeMotion& m,
                            const std::vector<aero::SectionLoads>& loads) const;
   // The pitch of the section at r / R (rad): command, twist, kinematic coupling and the twist
@@ -183,9 +193,14 @@ class ElasticBladeComponent : public BladeComponent {
                              const std::vector<aero::SectionLoads>& loads,
                              double psi = 0.0) const;
 
-  // Velocities at radial point i for modal amplitudes q and rates q_dot.
-  SectionVelocity velocity(int i, double psi, const Eigen::VectorXd& q,
+  // Velocities at radial point i for modal amplitudes q and rates q_dot, at condition c (or the
+  // stored one).
+  SectionVelocity velocity(const BladeCondition& c, int i, double psi, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& q_dot) const;
+  SectionVelocity velocity(int i, double psi, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& q_dot) const {
+    return velocity(condition(), i, psi, q, q_dot);
+  }
   const ModalBlade& modes() const { return modes_; }
 
  private:
@@ -194,14 +209,14 @@ class ElasticBladeComponent : public BladeComponent {
   // sections' rotational inertia about their cg, nose-up about the span), then the aerodynamic
   // forces at the model's points (couple: the section pitching moment).
   template <class Visit>
-  void for_each_force(double psi, const BladeMotion& m,
+  void for_each_force(const BladeCondition& c, double psi, const BladeMotion& m,
                       const std::vector<aero::SectionLoads>& loads, Visit&& visit,
                       bool weight = true) const;
   // The commanded pitch at azimuth psi outboard of the bearing without the kinematic coupling:
   // theta_0 + theta_1c cos psi + theta_1s sin psi (the twist is added per section).
-  double cyclic_pitch(double psi) const;
+  static double cyclic_pitch(const BladeCondition& c, double psi);
   // Gravity in the rotating frame (radial, lead, up) / (Omega^2 R) at azimuth psi.
-  Eigen::Vector3d gravity(double psi) const;
+  Eigen::Vector3d gravity(const BladeCondition& c, double psi) const;
   // The undeformed elastic axis at r / R: lead and vertical offsets and their slopes.
   struct Axis {
     double y = 0, z = 0, y_slope = 0, z_slope = 0;
@@ -217,13 +232,7 @@ class ElasticBladeComponent : public BladeComponent {
   const RotorModel& model_;
   ModalBlade modes_;
   bool has_lag_motion_ = false;
-  mutable Eigen::VectorXd shortening_, shortening_rate_;  // forcing workspace (no allocation)
-  mutable Eigen::VectorXd work_w_, work_v_, work_ws_, work_vs_, work_t_;  // grid forces
-  mutable Eigen::VectorXd grid_w_q_, grid_v_q_, grid_phi_q_;             // deflections on the grid
   aero::SectionOptions section_options_;
-  FlightCondition flight_;
-  ControlAngles controls_;
-  InflowField inflow_;
   Eigen::MatrixXd M_, K_, C_;
   Eigen::MatrixXd S_;  // aerodynamic spring estimate: the lift of the twist dofs on bending
 };

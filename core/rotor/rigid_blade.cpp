@@ -33,14 +33,6 @@ RigidBladeComponent::RigidBladeComponent(const RotorModel& model)
   beta_offset_ = hinged ? 0.0 : model.precone;
 }
 
-void RigidBladeComponent::set_condition(const FlightCondition& flight,
-                                        const ControlAngles& controls,
-                                        const InflowField& inflow) {
-  flight_ = flight;
-  controls_ = controls;
-  inflow_ = inflow;
-}
-
 Eigen::VectorXd RigidBladeComponent::flap_combination() const {
   Eigen::VectorXd c = Eigen::VectorXd::Zero(dof_count());
   c[0] = 1.0;
@@ -65,31 +57,34 @@ BladeMotion RigidBladeComponent::motion(const Eigen::VectorXd& q, const Eigen::V
   return m;
 }
 
-SectionVelocity RigidBladeComponent::velocity(int i, double psi, const BladeMotion& m) const {
+SectionVelocity RigidBladeComponent::velocity(const BladeCondition& cond, int i, double psi,
+                                              const BladeMotion& m) const {
   const RadialPoint& p = model_.points[static_cast<std::size_t>(i)];
   const double c = std::cos(psi), s = std::sin(psi);
   SectionVelocity v;
-  v.lambda_i = inflow_.induced(i, p.r, psi);
-  v.lambda = inflow_.mu_z + v.lambda_i;
+  v.lambda_i = cond.inflow.induced(i, p.r, psi);
+  v.lambda = cond.inflow.mu_z + v.lambda_i;
   // mu_y (air velocity toward -y_S) enters as the rotated in-plane wind.
-  const double wind_r = flight_.mu_x * c - flight_.mu_y * s;
-  const double wind_t = flight_.mu_x * s + flight_.mu_y * c;
+  const double wind_r = cond.flight.mu_x * c - cond.flight.mu_y * s;
+  const double wind_t = cond.flight.mu_x * s + cond.flight.mu_y * c;
   v.u_T = p.r + wind_t - (p.r - model_.lag.e) * m.zeta_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + (p.r - model_.flap.e) * m.beta_dot + wind_r * m.beta +
-          p.r * flight_.hub_velocity(psi);
-  v.theta = controls_.theta0 + p.twist + controls_.theta1c * c + controls_.theta1s * s -
+          p.r * cond.flight.hub_velocity(psi);
+  v.theta = cond.controls.theta0 + p.twist + cond.controls.theta1c * c + cond.controls.theta1s * s -
             model_.pitch_flap * m.beta;
   return v;
 }
 
-void RigidBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
-                                  const Eigen::VectorXd& q_dot, Eigen::VectorXd& g) const {
+void RigidBladeComponent::forcing(const BladeCondition& cond, double psi,
+                                  const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+                                  dynamics::Workspace& /*w*/, Eigen::VectorXd& g) const {
+  // The motion's empty modal vectors do not allocate: nothing here touches the heap.
   const BladeMotion m = motion(q, q_dot, Eigen::VectorXd());
   double flap_moment = 0, lag_moment = 0;
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
-    const SectionVelocity v = velocity(static_cast<int>(i), psi, m);
+    const SectionVelocity v = velocity(cond, static_cast<int>(i), psi, m);
     const aero::SectionLoads s = aero::section_loads(p, section_options_, v.theta, v.u_T, v.u_P,
                                                      v.u_R);
     flap_moment += p.weight * (p.r - model_.flap.e) * s.fz;
@@ -97,25 +92,26 @@ void RigidBladeComponent::forcing(double psi, const Eigen::VectorXd& q,
   }
   // Gyroscopic moment of the shaft's angular velocity: -int m r (r - e) dr 2 (w . ) / I.
   g[0] = flap_moment / model_.flap.inertia + flap_preload_ -
-         gyroscopic_arm_ * flight_.gyroscopic(psi);
+         gyroscopic_arm_ * cond.flight.gyroscopic(psi);
   if (model_.has_lag) {
     g[1] = lag_moment / model_.lag.inertia - 2.0 * m.beta * m.beta_dot -
            model_.lag.damper * m.zeta_dot;
   }
 }
 
-void RigidBladeComponent::sections(double psi, const BladeMotion& m,
+void RigidBladeComponent::sections(const BladeCondition& cond, double psi, const BladeMotion& m,
                                    std::vector<aero::SectionLoads>& loads,
                                    std::vector<SectionVelocity>* vel) const {
   for (std::size_t i = 0; i < model_.points.size(); ++i) {
     const auto& p = model_.points[i];
-    const SectionVelocity v = velocity(static_cast<int>(i), psi, m);
+    const SectionVelocity v = velocity(cond, static_cast<int>(i), psi, m);
     loads[i] = aero::section_loads(p, section_options_, v.theta, v.u_T, v.u_P, v.u_R);
     if (vel) (*vel)[i] = v;
   }
 }
 
-RootLoads RigidBladeComponent::root_loads(double psi, const BladeMotion& m,
+RootLoads RigidBladeComponent::root_loads(const BladeCondition& cond, double psi,
+                                          const BladeMotion& m,
                                           const std::vector<aero::SectionLoads>& loads) const {
   // Rotating hub frame (e_r outward, e_t in the direction of rotation, e_z up), blade axes by
   // lag (zeta, opposite to rotation) then flap (beta) about the flap hinge at e.
@@ -135,7 +131,7 @@ RootLoads RigidBladeComponent::root_loads(double psi, const BladeMotion& m,
                                 u_b * m.beta_ddot + u_z * m.zeta_ddot;
   // With the shaft's angular velocity: the gyroscopic acceleration 2 (w . ) r up, r = e + rho
   // u_x (its constant part e with the hinge's, below).
-  const double gyro = flight_.gyroscopic(psi);
+  const double gyro = cond.flight.gyroscopic(psi);
   const Eigen::Vector3d w = a_rel + Eigen::Vector3d(-2.0 * v_rel.y(), 2.0 * v_rel.x(), 0.0) -
                             Eigen::Vector3d(u.x(), u.y(), 0.0) +
                             Eigen::Vector3d(0.0, 0.0, gyro * u.x());

@@ -31,12 +31,10 @@ namespace rotorcraft::rotor {
 class RigidBladeComponent : public BladeComponent {
  public:
   explicit RigidBladeComponent(const RotorModel& model);
+  using BladeComponent::forcing;
+  using BladeComponent::root_loads;
+  using BladeComponent::sections;
 
-  void set_condition(const FlightCondition& flight, const ControlAngles& controls,
-                     const InflowField& inflow) override;
-  const InflowField& inflow() const override { return inflow_; }
-  const FlightCondition& flight() const override { return flight_; }
-  const ControlAngles& controls() const override { return controls_; }
   const RotorModel& model() const { return model_; }
   Eigen::VectorXd flap_combination() const override;
   double flap_offset() const override { return beta_offset_; }
@@ -45,27 +43,30 @@ class RigidBladeComponent : public BladeComponent {
   const Eigen::MatrixXd& mass() const override { return M_; }
   const Eigen::MatrixXd& stiffness() const override { return K_; }
   const Eigen::MatrixXd& damping_estimate() const override { return C_; }
-  void forcing(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+  // Pure in (model, c, psi, q, q'); needs no buffers (w: any workspace, unused).
+  void forcing(const BladeCondition& c, double psi, const Eigen::VectorXd& q,
+               const Eigen::VectorXd& q_dot, dynamics::Workspace& w,
                Eigen::VectorXd& g) const override;
   bool harmonic_allowed(int dof, int n) const override;
 
   // Motion from the degrees of freedom (adds the precone of a gimballed / teetering rotor).
   BladeMotion motion(const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
                      const Eigen::VectorXd& q_ddot) const override;
-  // Velocities at radial point `i` of the model.
-  SectionVelocity velocity(int i, double psi, const BladeMotion& m) const;
+  // Velocities at radial point `i` of the model at condition c (or the stored one).
+  SectionVelocity velocity(const BladeCondition& c, int i, double psi, const BladeMotion& m) const;
+  SectionVelocity velocity(int i, double psi, const BladeMotion& m) const {
+    return velocity(condition(), i, psi, m);
+  }
   // Section loads at every radial point; `loads` and `vel` must have model().points.size().
-  void sections(double psi, const BladeMotion& m, std::vector<aero::SectionLoads>& loads,
+  void sections(const BladeCondition& c, double psi, const BladeMotion& m,
+                std::vector<aero::SectionLoads>& loads,
                 std::vector<SectionVelocity>* vel = nullptr) const override;
-  RootLoads root_loads(double psi, const BladeMotion& m,
+  RootLoads root_loads(const BladeCondition& c, double psi, const BladeMotion& m,
                        const std::vector<aero::SectionLoads>& loads) const override;
 
  private:
   const RotorModel& model_;
   aero::SectionOptions section_options_;
-  FlightCondition flight_;
-  ControlAngles controls_;
-  InflowField inflow_;
   Eigen::MatrixXd M_, K_, C_;
   double flap_preload_ = 0;  // (K / I Omega^2) beta_p for hinged hubs
   double beta_offset_ = 0;   // precone carried by a gimbal / teeter hub
