@@ -54,7 +54,9 @@ class DynamicComponent {
   virtual bool harmonic_allowed(int /*dof*/, int /*n*/) const { return true; }
 
   // Buffers for forcing() / state_rate(); one per concurrent caller, reused across calls.
-  virtual std::unique_ptr<Workspace> make_workspace() const { return std::make_unique<Workspace>(); }
+  virtual std::unique_ptr<Workspace> make_workspace() const {
+    return std::make_unique<Workspace>();
+  }
 
   // g(psi, q, q', x) into g (size n). x has m entries (empty when m = 0). w: from this
   // component's make_workspace(). Must not allocate (called J times per revolution).

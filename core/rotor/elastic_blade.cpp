@@ -459,7 +459,8 @@ Eigen::Index ElasticBladeComponent::nearest_grid_point(double r) const {
 
 double ElasticBladeComponent::section_pitch(double r, double psi, const Eigen::VectorXd& q) const {
   const Eigen::Index nearest = nearest_grid_point(r);
-  return condition().controls.theta0 + modes_.grid_twist[nearest] + cyclic_pitch(condition(), psi) +
+  const BladeCondition& c = condition();
+  return c.controls.theta0 + modes_.grid_twist[nearest] + cyclic_pitch(c, psi) +
          modes_.grid_phi.row(nearest).dot(q);
 }
 

@@ -71,8 +71,8 @@ SectionVelocity RigidBladeComponent::velocity(const BladeCondition& cond, int i,
   v.u_R = wind_r;
   v.u_P = v.lambda + (p.r - model_.flap.e) * m.beta_dot + wind_r * m.beta +
           p.r * cond.flight.hub_velocity(psi);
-  v.theta = cond.controls.theta0 + p.twist + cond.controls.theta1c * c + cond.controls.theta1s * s -
-            model_.pitch_flap * m.beta;
+  const ControlAngles& u = cond.controls;
+  v.theta = u.theta0 + p.twist + u.theta1c * c + u.theta1s * s - model_.pitch_flap * m.beta;
   return v;
 }
 

@@ -55,7 +55,8 @@ struct LagForcedOscillator : dynamics::DynamicComponent {
     return 0.0;
   }
   // Harmonic n of (q, x): the 2 x 2 system of the equations at e^{i n psi},
-  //   (k - n^2 + i n c Kn) q_n - Kn x_n = 0,   Kn kappa / tau q_n + (i n + Kn / tau) x_n = Kn u_n / tau,
+  //   (k - n^2 + i n c Kn) q_n - Kn x_n = 0,
+  //   Kn kappa / tau q_n + (i n + Kn / tau) x_n = Kn u_n / tau,
   // with Kn = 1 the continuous solution, with Kn = K_n the harmonic balance's discrete one (its
   // fixed point: (K - n^2 M) beta_n = K_n g_n and i n chi_n = K_n f_n, g and f sampled exactly
   // since every signal here is band-limited to 2/rev < J / 2).
