@@ -38,7 +38,8 @@ TEST(BladeCondition, RigidForcingIsAPureFunctionOfTheCondition) {
   const rotor::RigidBladeComponent blade(m);  // const: nothing is stored for these evaluations
   const auto a = forward_flight(0.3, 10 * deg), b = forward_flight(0.2, 6 * deg);
   const auto w = blade.make_workspace();
-  Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 3 * deg), qd = Eigen::VectorXd::Constant(1, 0.01);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 3 * deg);
+  const Eigen::VectorXd qd = Eigen::VectorXd::Constant(1, 0.01);
   Eigen::VectorXd ga(1), gb(1), ga2(1);
   blade.forcing(a, 0.7, q, qd, *w, ga);
   blade.forcing(b, 0.7, q, qd, *w, gb);

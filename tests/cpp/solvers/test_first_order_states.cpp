@@ -38,7 +38,7 @@ struct LagForcedOscillator : dynamics::DynamicComponent {
   const Eigen::MatrixXd& damping_estimate() const override { return C; }
   const Eigen::MatrixXd& state_decay_estimate() const override { return A; }
   double u(double psi) const { return u0 + u1 * std::cos(psi) + u2 * std::sin(2.0 * psi); }
-  void forcing(double, const Eigen::VectorXd& q, const Eigen::VectorXd& q_dot,
+  void forcing(double, const Eigen::VectorXd& /*q*/, const Eigen::VectorXd& q_dot,
                const Eigen::VectorXd& x, dynamics::Workspace&, Eigen::VectorXd& g) const override {
     g[0] = x[0] - c * q_dot[0];
   }
@@ -129,7 +129,9 @@ TEST(FirstOrderStates, HarmonicBalanceMatchesTheContinuousClosedForm) {
     const double err = max_error(y, s, J, false);
     std::printf("J = %3d: max |HB - closed form| = %.3e\n", J, err);
     // Second order: doubling J divides the error by about 4 (3.5 allows the O(J^-4) term).
-    if (previous > 0.0) EXPECT_GT(previous / err, 3.5) << "J = " << J;
+    if (previous > 0.0) {
+      EXPECT_GT(previous / err, 3.5) << "J = " << J;
+    }
     previous = err;
   }
 }
