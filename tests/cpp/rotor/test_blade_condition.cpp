@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/io/case_models.hpp"
 #include "core/common/error.hpp"
 #include "core/rotor/elastic_blade.hpp"
 #include "core/rotor/rigid_blade.hpp"
@@ -34,7 +35,7 @@ rotor::BladeCondition forward_flight(double mu, double theta0) {
 }
 
 TEST(BladeCondition, RigidForcingIsAPureFunctionOfTheCondition) {
-  const rotor::RotorModel m = rotor::build_rotor_model(testing::model_rotor(0.3));
+  const rotor::RotorModel m = io::build_rotor_model(testing::model_rotor(0.3));
   const rotor::RigidBladeComponent blade(m);  // const: nothing is stored for these evaluations
   const auto a = forward_flight(0.3, 10 * deg), b = forward_flight(0.2, 6 * deg);
   const auto w = blade.make_workspace();
@@ -59,7 +60,7 @@ TEST(BladeCondition, ElasticForcingUsesTheCallersWorkspace) {
   c.rotor.blade.lock_number = io::unset;
   c.rotor.blade.mass_per_length = io::RadialTable::constant(0.5);
   c.rotor.blade.root_cutout_over_R = 0.0;
-  const rotor::RotorModel m = rotor::build_rotor_model(c);
+  const rotor::RotorModel m = io::build_rotor_model(c);
   const auto structure = structure::uniform_blade(m.radius, 0.5, 50.0, 5e4, 1.0, 1.0);
   structure::BendingModeOptions o;
   o.root = structure::RootRestraint::cantilever;  // flap and lag bending: every grid buffer used

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/common/parallel.hpp"
+#include "core/io/case_models.hpp"
 #include "core/rotor/blade_component.hpp"
 #include "core/rotor/rigid_blade.hpp"
 #include "core/solvers/harmonic_balance.hpp"
@@ -37,8 +38,9 @@ struct Trimmed {
 
 Trimmed trimmed_model_rotor() {
   Trimmed t;
-  solvers::RotorSolver solver(t.c);
-  const solvers::RotorSolution s = solvers::trim_rotor(solver);
+  const io::CaseModels models = io::case_models(t.c);
+  solvers::RotorSolver solver(models.rotors.front());
+  const solvers::RotorSolution s = solvers::trim_rotor(solver, models.trim);
   EXPECT_EQ(s.trim.status, SolverStatus::converged);
   t.model = solver.model();
   t.state = solver.state();
