@@ -38,6 +38,7 @@ if(ROTORCRAFT_SANITIZE)
   target_link_options(rotorcraft_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+add_subdirectory(base)
 add_subdirectory(wake_kernels)
 add_subdirectory(core)
 

@@ -5,7 +5,7 @@ add_library(rotorcraft_core STATIC ${ROTORCRAFT_CORE_SOURCES})
 add_library(rotorcraft::core ALIAS rotorcraft_core)
 target_include_directories(rotorcraft_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorcraft_core
-  PUBLIC rotorcraft::wake_kernels Eigen3::Eigen TBB::tbb
+  PUBLIC rotorcraft::base rotorcraft::wake_kernels Eigen3::Eigen TBB::tbb
   PRIVATE rotorcraft_flags)
 if(TARGET rotorcraft_isa)
   target_link_libraries(rotorcraft_core PUBLIC rotorcraft_isa)

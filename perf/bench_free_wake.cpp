@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/solvers/trim.hpp"
 #include "core/wake/free_wake.hpp"

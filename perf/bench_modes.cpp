@@ -14,7 +14,7 @@
 // Run with perf/run_benchmarks.sh modes.
 #include <benchmark/benchmark.h>
 
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/solvers/trim.hpp"
 #include "core/structure/modes.hpp"
 #include "tests/cpp/support/cases.hpp"

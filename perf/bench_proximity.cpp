@@ -36,8 +36,9 @@ constexpr double kPi = std::numbers::pi;
 struct Wake {
   std::vector<double> ax, ay, az, bx, by, bz;  // segments
   std::vector<double> px, py, pz;              // nodes (query points)
-  SegmentsGeometryView segments() const {
-    return {ax.data(), ay.data(), az.data(), bx.data(), by.data(), bz.data(), ax.size()};
+  SegmentsView segments() const {
+    return segments_geometry(ax.data(), ay.data(), az.data(), bx.data(), by.data(), bz.data(),
+                             ax.size());
   }
   PointsView points() const { return {px.data(), py.data(), pz.data(), px.size()}; }
 };
@@ -177,8 +178,8 @@ void BM_Crossings(benchmark::State& state) {
       dz.push_back(0.0);
     }
   }
-  const SegmentsGeometryView lines{cx.data(), cy.data(), cz.data(), dx.data(),
-                                   dy.data(), dz.data(), cx.size()};
+  const SegmentsView lines = segments_geometry(cx.data(), cy.data(), cz.data(), dx.data(),
+                                               dy.data(), dz.data(), cx.size());
   const double n[3] = {0.0, 0.0, 1.0};
   std::vector<Crossing> out;
   for (auto _ : state) {

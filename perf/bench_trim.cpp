@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/io/case_input.hpp"
 #include "core/rotor/rigid_blade.hpp"

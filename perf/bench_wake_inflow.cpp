@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/io/case_input.hpp"
 #include "core/solvers/rotor_solution.hpp"

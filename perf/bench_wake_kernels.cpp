@@ -125,7 +125,7 @@ void BM_NBody(benchmark::State& state) {
   opt.precision = single ? Precision::float32 : Precision::float64;
   for (auto _ : state) {
     induced_velocity(PointsView{c.px.data(), c.py.data(), c.pz.data(), n}, s,
-                     VelocityOut{vx.data(), vy.data(), vz.data(), n}, opt);
+                     VelocityView{vx.data(), vy.data(), vz.data(), n}, opt);
     benchmark::DoNotOptimize(vx.data());
     benchmark::ClobberMemory();
   }
@@ -186,8 +186,9 @@ void BM_InfluenceRotorWake(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   static const RotorWake w = rotor_wake();
   std::vector<double> c(3 * w.n_points * w.n_unknowns);
-  TargetPoints t{{w.pts.data(), 3}, {w.pts.data() + 1, 3}, {w.pts.data() + 2, 3}, w.n_points};
-  InfluenceSegments s;
+  PointsView t{{w.pts.data(), 3}, {w.pts.data() + 1, 3}, {w.pts.data() + 2, 3}, w.n_points};
+  SegmentsView s;
+  SegmentUnknowns u;
   s.ax = {w.a.data(), 3};
   s.ay = {w.a.data() + 1, 3};
   s.az = {w.a.data() + 2, 3};
@@ -195,14 +196,14 @@ void BM_InfluenceRotorWake(benchmark::State& state) {
   s.by = {w.b.data() + 1, 3};
   s.bz = {w.b.data() + 2, 3};
   s.core_radius = {w.rc.data(), 1};
-  s.start_index = w.ia.data();
-  s.end_index = w.ib.data();
+  u.start_index = w.ia.data();
+  u.end_index = w.ib.data();
   s.n = w.n_segments;
   InfluenceOptions opt;
   opt.core = kDistributed;
   opt.threads = threads;
   for (auto _ : state) {
-    influence_matrix(t, s, w.n_unknowns, c.data(), opt);
+    influence_matrix(t, s, u, w.n_unknowns, c.data(), opt);
     benchmark::DoNotOptimize(c.data());
     benchmark::ClobberMemory();
   }

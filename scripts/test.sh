@@ -4,6 +4,8 @@
 # benchmarks so that they keep compiling. Fails loudly on the first error.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Layering first (seconds, no build): no include may point up a layer (ARCHITECTURE.md).
+python3 scripts/check_layers.py
 ROTORCRAFT_EXTRAS="[test]" bash scripts/setup.sh
 
 jobs=$(nproc)

@@ -8,9 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "wake_kernels/kernel_detail.hpp"
 #include "wake_kernels/nbody_detail.hpp"
-#include "wake_kernels/parallel_detail.hpp"
 
 namespace rotorcraft::wake_kernels {
 namespace detail {
@@ -19,7 +20,7 @@ namespace {
 // Field points [i0, i0 + W) against all segments, accumulated in acc (n_unknowns * 3 * W,
 // task-local; layout acc[(u * 3 + k) * W + lane]) and then written to their rows of c.
 template <class Core>
-void influence_tile(std::size_t tile, const TargetPoints& pts, const double* rec,
+void influence_tile(std::size_t tile, const PointsView& pts, const double* rec,
                     const std::int64_t* ia, const std::int64_t* ib, std::size_t n_seg,
                     std::size_t n_unknowns, double* c, double* acc, const Core& core) {
   using V = VecOf<double>;
@@ -61,53 +62,45 @@ void influence_tile(std::size_t tile, const TargetPoints& pts, const double* rec
 }  // namespace
 }  // namespace detail
 
-void influence_matrix(const TargetPoints& points, const InfluenceSegments& segments,
-                      std::size_t n_unknowns, double* c, const InfluenceOptions& options) {
+void influence_matrix(const PointsView& points, const SegmentsView& segments,
+                      const SegmentUnknowns& unknowns, std::size_t n_unknowns, double* c,
+                      const InfluenceOptions& options) {
   constexpr const char* where = "influence_matrix";
   detail::require_threads(options.threads, where);
   detail::require_core(options.core, where);
-  SegmentSet geometry;
-  geometry.ax = segments.ax;
-  geometry.ay = segments.ay;
-  geometry.az = segments.az;
-  geometry.bx = segments.bx;
-  geometry.by = segments.by;
-  geometry.bz = segments.bz;
-  geometry.core_radius = segments.core_radius;
-  geometry.n = segments.n;
-  detail::validate_geometry(points, geometry, where, false);
+  detail::validate_geometry(points, segments, where, false);
   if (points.n > 0 && n_unknowns > 0 && c == nullptr) {
-    throw std::invalid_argument(std::string(where) +
-                                ": output matrix is null; a non-null array is required");
+    throw InputError(std::string(where) + ": output matrix", "null",
+                     "a non-null array is required");
   }
-  if (segments.n > 0 && (segments.start_index == nullptr || segments.end_index == nullptr)) {
-    throw std::invalid_argument(std::string(where) +
-                                ": start_index / end_index are null; index arrays are required");
+  if (segments.n > 0 && (unknowns.start_index == nullptr || unknowns.end_index == nullptr)) {
+    throw InputError(std::string(where) + ": start_index / end_index", "null",
+                     "index arrays are required");
   }
   for (std::size_t j = 0; j < segments.n; ++j) {
-    for (const auto& [idx, name] : {std::pair{segments.start_index, "start_index"},
-                                    std::pair{segments.end_index, "end_index"}}) {
+    for (const auto& [idx, name] : {std::pair{unknowns.start_index, "start_index"},
+                                    std::pair{unknowns.end_index, "end_index"}}) {
       if (idx[j] < 0 || static_cast<std::uint64_t>(idx[j]) >= n_unknowns) {
-        throw std::invalid_argument(std::string(where) + ": " + name + "[" + std::to_string(j) +
-                                    "] = " + std::to_string(idx[j]) + "; allowed: 0 <= index < " +
-                                    "n_unknowns = " + std::to_string(n_unknowns));
+        throw InputError(std::string(where) + ": " + name + "[" + std::to_string(j) + "]",
+                         std::to_string(idx[j]),
+                         "allowed: 0 <= index < n_unknowns = " + std::to_string(n_unknowns));
       }
     }
   }
-  if (segments.start_weight.data != nullptr) {
-    detail::require_finite(segments.start_weight, segments.n, where, "start_weight", "weights");
+  if (unknowns.start_weight.data != nullptr) {
+    detail::require_finite(unknowns.start_weight, segments.n, where, "start_weight", "weights");
   }
-  if (segments.end_weight.data != nullptr) {
-    detail::require_finite(segments.end_weight, segments.n, where, "end_weight", "weights");
+  if (unknowns.end_weight.data != nullptr) {
+    detail::require_finite(unknowns.end_weight, segments.n, where, "end_weight", "weights");
   }
   if (points.n == 0 || n_unknowns == 0) return;
 
   // Records with g_a = w_a / (4 pi), g_b = w_b / (4 pi).
-  SegmentSet weighted = geometry;
+  SegmentsView weighted = segments;
   std::vector<double> wa(segments.n, 1.0), wb(segments.n, 1.0);
   for (std::size_t j = 0; j < segments.n; ++j) {
-    if (segments.start_weight.data != nullptr) wa[j] = segments.start_weight[j];
-    if (segments.end_weight.data != nullptr) wb[j] = segments.end_weight[j];
+    if (unknowns.start_weight.data != nullptr) wa[j] = unknowns.start_weight[j];
+    if (unknowns.end_weight.data != nullptr) wb[j] = unknowns.end_weight[j];
   }
   weighted.gamma_a = {wa.data(), 1};
   weighted.gamma_b = {wb.data(), 1};
@@ -116,11 +109,12 @@ void influence_matrix(const TargetPoints& points, const InfluenceSegments& segme
   constexpr std::size_t W = detail::Simd<double>::lanes;
   const std::size_t n_tiles = (points.n + W - 1) / W;
   detail::with_core(options.core, [&](const auto& core) {
-    detail::parallel_tiles(n_tiles, options.threads, [&](std::size_t t0, std::size_t t1) {
+    rotorcraft::parallel_tiles(n_tiles, options.threads, [&](std::size_t t0, std::size_t t1) {
       std::vector<double> block(n_unknowns * 3 * W);  // once per task, outside the loops
       for (std::size_t t = t0; t < t1; ++t) {
-        detail::influence_tile(t, points, records.data(), segments.start_index, segments.end_index,
-                               segments.n, n_unknowns, c, block.data(), core);
+        detail::influence_tile(t, points, records.data(), unknowns.start_index,
+                               unknowns.end_index, segments.n, n_unknowns, c, block.data(),
+                               core);
       }
     });
   });

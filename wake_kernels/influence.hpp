@@ -17,17 +17,16 @@
 #include <cstdint>
 
 #include "wake_kernels/core_models.hpp"
-#include "wake_kernels/nbody.hpp"
+#include "wake_kernels/views.hpp"
 
 namespace rotorcraft::wake_kernels {
 
-struct InfluenceSegments {
-  StridedArray ax, ay, az, bx, by, bz;
-  StridedArray core_radius;                   // stride 0 for one radius
+// How the end strengths of each segment of a SegmentsView map onto the unknowns (the view's own
+// strengths are not used): Gamma_a,j = start_weight[j] Gamma[start_index[j]], likewise at b.
+struct SegmentUnknowns {
   const std::int64_t* start_index = nullptr;  // i_a per segment, 0 <= i_a < U
   const std::int64_t* end_index = nullptr;    // i_b per segment
   StridedArray start_weight, end_weight;      // data == nullptr: weight 1
-  std::size_t n = 0;
 };
 
 struct InfluenceOptions {
@@ -35,10 +34,12 @@ struct InfluenceOptions {
   int threads = 0;  // 0 = all cores
 };
 
-// Fills c (3 * points.n rows of n_unknowns, row-major; overwritten). Checks once at entry
-// (std::invalid_argument naming the argument, the value and what is allowed): indices in
-// [0, n_unknowns), finite weights, coordinates and core radii >= 0, threads >= 0.
-void influence_matrix(const TargetPoints& points, const InfluenceSegments& segments,
-                      std::size_t n_unknowns, double* c, const InfluenceOptions& options = {});
+// Fills c (3 * points.n rows of n_unknowns, row-major; overwritten) for the geometry and core
+// radii of `segments` (views.hpp) and the map `unknowns` (one entry per segment). Checks once
+// at entry (std::invalid_argument naming the argument, the value and what is allowed): indices
+// in [0, n_unknowns), finite weights, coordinates and core radii >= 0, threads >= 0.
+void influence_matrix(const PointsView& points, const SegmentsView& segments,
+                      const SegmentUnknowns& unknowns, std::size_t n_unknowns, double* c,
+                      const InfluenceOptions& options = {});
 
 }  // namespace rotorcraft::wake_kernels

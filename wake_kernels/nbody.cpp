@@ -10,9 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "wake_kernels/kernel_detail.hpp"
 #include "wake_kernels/nbody_detail.hpp"
-#include "wake_kernels/parallel_detail.hpp"
 
 namespace rotorcraft::wake_kernels {
 
@@ -34,10 +35,12 @@ std::string format_number(double v) {
   return buf;
 }
 
+// Every entry check throws the project's InputError (base/error.hpp): "<where>: <argument>:
+// got <value>; allowed ...", a std::invalid_argument (ValueError in Python).
 void require_array(const StridedArray& a, std::size_t n, const char* where, const char* name) {
   if (n > 0 && a.data == nullptr) {
-    throw std::invalid_argument(std::string(where) + ": " + name + " is null for " +
-                                std::to_string(n) + " elements; a non-null array is required");
+    throw InputError(std::string(where) + ": " + name,
+                     "null for " + std::to_string(n) + " elements", "a non-null array is required");
   }
 }
 
@@ -46,8 +49,8 @@ void require_finite(const StridedArray& a, std::size_t n, const char* where, con
   for (std::size_t i = 0; i < n; ++i) {
     const double v = a[i];
     if (!std::isfinite(v)) {
-      throw std::invalid_argument(std::string(where) + ": " + name + "[" + std::to_string(i) +
-                                  "] = " + format_number(v) + "; " + what + " must be finite");
+      throw InputError(std::string(where) + ": " + name + "[" + std::to_string(i) + "]",
+                       format_number(v), std::string(what) + " must be finite");
     }
   }
 }
@@ -56,9 +59,8 @@ void require_core_radius(const StridedArray& a, std::size_t n, const char* where
   for (std::size_t i = 0; i < n; ++i) {
     const double v = a[i];
     if (!std::isfinite(v) || v < 0.0) {
-      throw std::invalid_argument(std::string(where) + ": core_radius[" + std::to_string(i) +
-                                  "] = " + format_number(v) +
-                                  "; core radii must be finite and >= 0");
+      throw InputError(std::string(where) + ": core_radius[" + std::to_string(i) + "]",
+                       format_number(v), "core radii must be finite and >= 0");
     }
   }
 }
@@ -66,9 +68,8 @@ void require_core_radius(const StridedArray& a, std::size_t n, const char* where
 void require_core(const CoreParameters& core, const char* where) {
   if (core.model == CoreModel::vatistas &&
       !(std::isfinite(core.vatistas_exponent) && core.vatistas_exponent >= 1.0)) {
-    throw std::invalid_argument(std::string(where) +
-                                ": vatistas_exponent = " + format_number(core.vatistas_exponent) +
-                                "; allowed: finite and >= 1");
+    throw InputError(std::string(where) + ": vatistas_exponent",
+                     format_number(core.vatistas_exponent), "allowed: finite and >= 1");
   }
   switch (core.model) {
     case CoreModel::none:
@@ -78,20 +79,19 @@ void require_core(const CoreParameters& core, const char* where) {
     case CoreModel::lamb_oseen:
       return;
   }
-  throw std::invalid_argument(std::string(where) + ": core model " +
-                              std::to_string(static_cast<int>(core.model)) +
-                              " unknown; allowed: none, solid_body, distributed, vatistas, "
-                              "lamb_oseen");
+  throw InputError(std::string(where) + ": core model",
+                   std::to_string(static_cast<int>(core.model)),
+                   "allowed: none, solid_body, distributed, vatistas, lamb_oseen");
 }
 
 void require_threads(int threads, const char* where) {
   if (threads < 0) {
-    throw std::invalid_argument(std::string(where) + ": threads = " + std::to_string(threads) +
-                                "; allowed: >= 0 (0 = all cores)");
+    throw InputError(std::string(where) + ": threads", std::to_string(threads),
+                     "allowed: >= 0 (0 = all cores)");
   }
 }
 
-void validate_geometry(const TargetPoints& t, const SegmentSet& s, const char* where,
+void validate_geometry(const PointsView& t, const SegmentsView& s, const char* where,
                        bool with_gamma) {
   require_array(t.x, t.n, where, "targets.x");
   require_array(t.y, t.n, where, "targets.y");
@@ -122,18 +122,20 @@ void validate_geometry(const TargetPoints& t, const SegmentSet& s, const char* w
   }
 }
 
-std::vector<double> make_records(const SegmentSet& s, bool with_gamma) {
-  std::vector<double> rec(s.n * kRecord);
+void make_record(double* rec, const SegmentsView& s, std::size_t j, bool with_gamma) {
   constexpr double inv4pi = 0.25 / std::numbers::pi;
-  for (std::size_t j = 0; j < s.n; ++j) {
-    double ga = 0.0, gb = 0.0;
-    if (with_gamma) {
-      ga = s.gamma_a[j] * inv4pi;
-      gb = (s.gamma_b.data != nullptr ? s.gamma_b[j] : s.gamma_a[j]) * inv4pi;
-    }
-    segment_record(rec.data() + j * kRecord, s.ax[j], s.ay[j], s.az[j], s.bx[j], s.by[j], s.bz[j],
-                   ga, gb, s.core_radius[j]);
+  double ga = 0.0, gb = 0.0;
+  if (with_gamma) {
+    ga = s.gamma_a[j] * inv4pi;
+    gb = (s.gamma_b.data != nullptr ? s.gamma_b[j] : s.gamma_a[j]) * inv4pi;
   }
+  segment_record(rec, s.ax[j], s.ay[j], s.az[j], s.bx[j], s.by[j], s.bz[j], ga, gb,
+                 s.core_radius[j]);
+}
+
+std::vector<double> make_records(const SegmentsView& s, bool with_gamma) {
+  std::vector<double> rec(s.n * kRecord);
+  for (std::size_t j = 0; j < s.n; ++j) make_record(rec.data() + j * kRecord, s, j, with_gamma);
   return rec;
 }
 
@@ -198,19 +200,18 @@ inline void sweep_float64(const double* px, const double* py, const double* pz, 
 
 // Double precision: one tile of targets against all sources.
 // Writes a tile's accumulated velocities (targets i0 .. i0 + n - 1) to the strided output.
-inline void store_tile(const VelocityField& out, std::size_t i0, std::size_t n, const double* vx,
+inline void store_tile(const VelocityView& out, std::size_t i0, std::size_t n, const double* vx,
                        const double* vy, const double* vz) {
   for (std::size_t i = 0; i < n; ++i) {
-    const std::ptrdiff_t o = static_cast<std::ptrdiff_t>(i0 + i) * out.stride;
-    out.x[o] = vx[i];
-    out.y[o] = vy[i];
-    out.z[o] = vz[i];
+    out.x[i0 + i] = vx[i];
+    out.y[i0 + i] = vy[i];
+    out.z[i0 + i] = vz[i];
   }
 }
 
 template <class Core>
-void tile_float64(std::size_t tile, const TargetPoints& tg, const double* src, std::size_t n_src,
-                  const VelocityField& out, const Core& core) {
+void tile_float64(std::size_t tile, const PointsView& tg, const double* src, std::size_t n_src,
+                  const VelocityView& out, const Core& core) {
   constexpr std::size_t W = Simd<double>::lanes;
   alignas(64) double px[kTargetTile], py[kTargetTile], pz[kTargetTile];
   alignas(64) double vx[kTargetTile], vy[kTargetTile], vz[kTargetTile];
@@ -246,8 +247,8 @@ void tile_float64(std::size_t tile, const TargetPoints& tg, const double* src, s
 // sums over blocks of kFloatBlock sources (aligned to the source index, so independent of the
 // tiling), added to double accumulators.
 template <class Core>
-void tile_float32(std::size_t tile, const TargetPoints& tg, const double* src, std::size_t n_src,
-                  const VelocityField& out, const Core& core) {
+void tile_float32(std::size_t tile, const PointsView& tg, const double* src, std::size_t n_src,
+                  const VelocityView& out, const Core& core) {
   using V = VecOf<float>;
   constexpr std::size_t W = Simd<float>::lanes;
   static_assert(kSourceTile % kFloatBlock == 0);
@@ -291,15 +292,15 @@ void tile_float32(std::size_t tile, const TargetPoints& tg, const double* src, s
 }
 
 template <class Core>
-void run_nbody(const TargetPoints& tg, const double* src, std::size_t n_src,
-               const VelocityField& out, const NBodyOptions& opt, const Core& core) {
+void run_nbody(const PointsView& tg, const double* src, std::size_t n_src,
+               const VelocityView& out, const NBodyOptions& opt, const Core& core) {
   const std::size_t n_tiles = (tg.n + kTargetTile - 1) / kTargetTile;
   if (opt.precision == Precision::float32) {
-    parallel_tiles(n_tiles, opt.threads, [&](std::size_t t0, std::size_t t1) {
+    rotorcraft::parallel_tiles(n_tiles, opt.threads, [&](std::size_t t0, std::size_t t1) {
       for (std::size_t t = t0; t < t1; ++t) tile_float32(t, tg, src, n_src, out, core);
     });
   } else {
-    parallel_tiles(n_tiles, opt.threads, [&](std::size_t t0, std::size_t t1) {
+    rotorcraft::parallel_tiles(n_tiles, opt.threads, [&](std::size_t t0, std::size_t t1) {
       for (std::size_t t = t0; t < t1; ++t) tile_float64(t, tg, src, n_src, out, core);
     });
   }
@@ -308,32 +309,39 @@ void run_nbody(const TargetPoints& tg, const double* src, std::size_t n_src,
 }  // namespace
 }  // namespace detail
 
-void induced_velocity(const TargetPoints& targets, const SegmentSet& segments,
-                      const VelocityField& out, const NBodyOptions& options) {
-  constexpr const char* where = "induced_velocity";
+namespace {
+
+constexpr const char* kWhere = "induced_velocity";
+
+void check_options(const CoreParameters& core, int threads, Precision precision,
+                   const char* where) {
+  detail::require_threads(threads, where);
+  detail::require_core(core, where);
+  if (precision != Precision::float64 && precision != Precision::float32) {
+    throw InputError(std::string(where) + ": precision",
+                     std::to_string(static_cast<int>(precision)), "allowed: float64, float32");
+  }
+}
+
+}  // namespace
+
+void induced_velocity(const PointsView& targets, const SegmentsView& segments,
+                      const VelocityView& out, const NBodyOptions& options) {
+  const char* where = kWhere;
   if (out.n != targets.n) {
-    throw std::invalid_argument(std::string(where) + ": output length " + std::to_string(out.n) +
-                                " != number of targets " + std::to_string(targets.n) +
-                                "; they must be equal");
+    throw InputError(std::string(where) + ": output length", std::to_string(out.n),
+                     "must equal the number of targets, " + std::to_string(targets.n));
   }
-  if (targets.n > 0 && (out.x == nullptr || out.y == nullptr || out.z == nullptr)) {
-    throw std::invalid_argument(std::string(where) +
-                                ": output arrays are null; non-null arrays are required");
+  if (targets.n > 0 &&
+      (out.x.data == nullptr || out.y.data == nullptr || out.z.data == nullptr)) {
+    throw InputError(std::string(where) + ": output arrays", "null",
+                     "non-null arrays are required");
   }
-  detail::require_threads(options.threads, where);
-  detail::require_core(options.core, where);
-  if (options.precision != Precision::float64 && options.precision != Precision::float32) {
-    throw std::invalid_argument(std::string(where) + ": precision " +
-                                std::to_string(static_cast<int>(options.precision)) +
-                                " unknown; allowed: float64, float32");
-  }
+  check_options(options.core, options.threads, options.precision, where);
   detail::validate_geometry(targets, segments, where, true);
   if (targets.n == 0) return;
   if (segments.n == 0) {
-    for (std::size_t i = 0; i < targets.n; ++i) {
-      const std::ptrdiff_t o = static_cast<std::ptrdiff_t>(i) * out.stride;
-      out.x[o] = out.y[o] = out.z[o] = 0.0;
-    }
+    for (std::size_t i = 0; i < targets.n; ++i) out.x[i] = out.y[i] = out.z[i] = 0.0;
     return;
   }
   const std::vector<double> records = detail::make_records(segments, true);
@@ -342,21 +350,32 @@ void induced_velocity(const TargetPoints& targets, const SegmentSet& segments,
   });
 }
 
-void induced_velocity(const PointsView& targets, const SegmentsView& segments,
-                      const VelocityOut& out, const NBodyOptions& options) {
-  TargetPoints t{{targets.x, 1}, {targets.y, 1}, {targets.z, 1}, targets.n};
-  SegmentSet s;
-  s.ax = {segments.ax, 1};
-  s.ay = {segments.ay, 1};
-  s.az = {segments.az, 1};
-  s.bx = {segments.bx, 1};
-  s.by = {segments.by, 1};
-  s.bz = {segments.bz, 1};
-  s.gamma_a = {segments.gamma_a, 1};
-  s.gamma_b = {segments.gamma_b, 1};
-  s.core_radius = {segments.core_radius, 1};
-  s.n = segments.n;
-  induced_velocity(t, s, VelocityField{out.x, out.y, out.z, 1, out.n}, options);
+Velocity induced_velocity_at(double x, double y, double z, const SegmentsView& segments,
+                             const CoreParameters& core_parameters) {
+  const char* where = "induced_velocity_at";
+  check_options(core_parameters, 1, Precision::float64, where);
+  const PointsView target{&x, &y, &z, 1};
+  detail::validate_geometry(target, segments, where, true);
+  // The tile of induced_velocity reduced to its first vector of targets: lane 0 the point, the
+  // padding lanes at the origin (computed, discarded), the sources swept in index order in
+  // chunks whose records live on the stack (the accumulators carry over between chunks, so the
+  // sum is the one of induced_velocity, bitwise).
+  using detail::kRecord;
+  constexpr std::size_t W = detail::Simd<double>::lanes;
+  constexpr std::size_t kChunk = 64;
+  alignas(64) double px[W] = {x}, py[W] = {y}, pz[W] = {z};
+  alignas(64) double vx[W] = {}, vy[W] = {}, vz[W] = {};
+  alignas(64) double rec[kChunk * kRecord];
+  detail::with_core(core_parameters, [&](const auto& core) {
+    for (std::size_t j0 = 0; j0 < segments.n; j0 += kChunk) {
+      const std::size_t m = std::min(kChunk, segments.n - j0);
+      for (std::size_t j = 0; j < m; ++j) {
+        detail::make_record(rec + j * kRecord, segments, j0 + j, true);
+      }
+      detail::sweep_float64<1>(px, py, pz, vx, vy, vz, rec, rec + m * kRecord, core);
+    }
+  });
+  return {vx[0], vy[0], vz[0]};
 }
 
 }  // namespace rotorcraft::wake_kernels

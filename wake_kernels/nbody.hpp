@@ -27,7 +27,7 @@
 #include <cstddef>
 
 #include "wake_kernels/core_models.hpp"
-#include "wake_kernels/soa.hpp"
+#include "wake_kernels/views.hpp"
 
 namespace rotorcraft::wake_kernels {
 
@@ -35,54 +35,29 @@ enum class Precision { float64, float32 };
 
 const char* to_string(Precision p);
 
-// A strided array of doubles: element i at data[i * stride]. stride 1: a plain SoA array;
-// stride 3 with data at column k: column k of a C-contiguous (n, 3) array; stride 0: one value
-// for every element.
-struct StridedArray {
-  const double* data = nullptr;
-  std::ptrdiff_t stride = 1;
-  double operator[](std::size_t i) const { return data[static_cast<std::ptrdiff_t>(i) * stride]; }
-};
-
-struct TargetPoints {
-  StridedArray x, y, z;
-  std::size_t n = 0;
-};
-
-// Segments a -> b; circulation gamma_a at a and gamma_b at b (gamma_b.data == nullptr:
-// constant strength gamma_a); core radius per segment (stride 0 for one radius).
-struct SegmentSet {
-  StridedArray ax, ay, az, bx, by, bz;
-  StridedArray gamma_a, gamma_b;
-  StridedArray core_radius;
-  std::size_t n = 0;
-};
-
-// Output, overwritten: component k of target i at x/y/z[i * stride].
-struct VelocityField {
-  double* x = nullptr;
-  double* y = nullptr;
-  double* z = nullptr;
-  std::ptrdiff_t stride = 1;
-  std::size_t n = 0;
-};
-
 struct NBodyOptions {
   CoreParameters core{};
   Precision precision = Precision::float64;
   int threads = 0;  // 0 = all cores (TBB default arena); otherwise at most this many threads
 };
 
-// Velocities induced at `targets` by `segments`. Checks once at entry (std::invalid_argument
-// naming the argument, the value and what is allowed): out.n == targets.n, non-null arrays,
-// finite coordinates and circulations, finite core radii >= 0, threads >= 0, Vatistas exponent
-// finite and >= 1. No allocation or exception in the loops.
-void induced_velocity(const TargetPoints& targets, const SegmentSet& segments,
-                      const VelocityField& out, const NBodyOptions& options = {});
-
-// The same on the SoA views of soa.hpp.
+// Velocities induced at `targets` by `segments` (views.hpp). Checks once at entry
+// (std::invalid_argument naming the argument, the value and what is allowed): out.n ==
+// targets.n, non-null arrays, finite coordinates and circulations, finite core radii >= 0,
+// threads >= 0, Vatistas exponent finite and >= 1. No allocation or exception in the loops.
 void induced_velocity(const PointsView& targets, const SegmentsView& segments,
-                      const VelocityOut& out, const NBodyOptions& options = {});
+                      const VelocityView& out, const NBodyOptions& options = {});
+
+// The velocity at one point: the same sum, in the same order and with the same arithmetic as
+// induced_velocity for a single target (bitwise equal to it), on the calling thread and without
+// allocation: for production code that needs the velocity of a few segments at one point (the
+// near-wake economy of the free wake, the lifting-surface correction). Double precision; the
+// same entry checks as induced_velocity.
+struct Velocity {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+Velocity induced_velocity_at(double x, double y, double z, const SegmentsView& segments,
+                             const CoreParameters& core = {});
 
 namespace detail {
 // Size of the target tiles (one task each) and source tiles; exposed for the tests.

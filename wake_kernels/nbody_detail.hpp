@@ -20,13 +20,15 @@ void require_core_radius(const StridedArray& a, std::size_t n, const char* where
 void require_core(const CoreParameters& core, const char* where);
 void require_threads(int threads, const char* where);
 // Targets, segment end points and core radii (and the circulations if with_gamma).
-void validate_geometry(const TargetPoints& t, const SegmentSet& s, const char* where,
+void validate_geometry(const PointsView& t, const SegmentsView& s, const char* where,
                        bool with_gamma);
 
 // Segments as records (kernel_detail.hpp, segment_record), kRecord doubles each; g = Gamma /
 // (4 pi) at each end (gb = ga for constant strength; both 0 without circulations). Allocated
 // once per call, outside the loops.
-std::vector<double> make_records(const SegmentSet& s, bool with_gamma);
+std::vector<double> make_records(const SegmentsView& s, bool with_gamma);
+// Record of segment j into rec (kRecord doubles), as make_records.
+void make_record(double* rec, const SegmentsView& s, std::size_t j, bool with_gamma);
 
 // Splits x into float high and low parts: x ~ hi + lo to ~2^-48 |x|. The empty asm hides hi
 // from the optimiser: GCC 12 (-O2, SLP vectoriser) folds x - double(float(x)) to 0 otherwise.

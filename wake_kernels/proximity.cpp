@@ -29,9 +29,10 @@
 #include <string>
 #include <utility>
 
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "wake_kernels/nbody.hpp"
 #include "wake_kernels/nbody_detail.hpp"
-#include "wake_kernels/parallel_detail.hpp"
 
 namespace rotorcraft::wake_kernels {
 
@@ -49,26 +50,26 @@ constexpr std::size_t kMaxSegments = std::numeric_limits<unsigned int>::max() - 
 
 using detail::format_number;
 
-void require_ptr(const double* p, std::size_t n, const char* where, const char* name) {
-  detail::require_array(StridedArray{p, 1}, n, where, name);
+void require_ptr(const StridedArray& p, std::size_t n, const char* where, const char* name) {
+  detail::require_array(p, n, where, name);
 }
 
-void require_coordinates(const double* p, std::size_t n, const char* where, const char* name) {
+void require_coordinates(const StridedArray& p, std::size_t n, const char* where,
+                         const char* name) {
   for (std::size_t i = 0; i < n; ++i) {
     const double v = p[i];
     if (!std::isfinite(v) || std::fabs(v) > kMaxCoordinate) {
-      throw std::invalid_argument(std::string(where) + ": " + name + "[" + std::to_string(i) +
-                                  "] = " + format_number(v) +
-                                  "; coordinates must be finite with magnitude <= 1e15");
+      throw InputError(std::string(where) + ": " + name + "[" + std::to_string(i) + "]",
+                       format_number(v), "coordinates must be finite with magnitude <= 1e15");
     }
   }
 }
 
-void require_segments(const SegmentsGeometryView& s, const char* where, const char* name) {
+void require_segments(const SegmentsView& s, const char* where, const char* name) {
   const std::string n(name);
-  const std::pair<const double*, std::string> arrays[] = {{s.ax, n + ".ax"}, {s.ay, n + ".ay"},
-                                                          {s.az, n + ".az"}, {s.bx, n + ".bx"},
-                                                          {s.by, n + ".by"}, {s.bz, n + ".bz"}};
+  const std::pair<StridedArray, std::string> arrays[] = {{s.ax, n + ".ax"}, {s.ay, n + ".ay"},
+                                                         {s.az, n + ".az"}, {s.bx, n + ".bx"},
+                                                         {s.by, n + ".by"}, {s.bz, n + ".bz"}};
   for (const auto& [p, label] : arrays) require_ptr(p, s.n, where, label.c_str());
   for (const auto& [p, label] : arrays) require_coordinates(p, s.n, where, label.c_str());
 }
@@ -78,8 +79,8 @@ void require_radii(const double* r, std::size_t n, const char* where) {
   for (std::size_t i = 0; i < n; ++i) {
     const double v = r[i];
     if (!std::isfinite(v) || v < 0.0 || v > kMaxCoordinate) {
-      throw std::invalid_argument(std::string(where) + ": radius[" + std::to_string(i) + "] = " +
-                                  format_number(v) + "; radii must be finite, >= 0 and <= 1e15");
+      throw InputError(std::string(where) + ": radius[" + std::to_string(i) + "]",
+                       format_number(v), "radii must be finite, >= 0 and <= 1e15");
     }
   }
 }
@@ -289,7 +290,7 @@ struct SegmentBvh::Impl {
   }
 
   // Copies the segments, computes the float boxes. Inputs already checked.
-  void load(const SegmentsGeometryView& s, const double* radius) {
+  void load(const SegmentsView& s, const double* radius) {
     segments.resize(s.n);
     boxes.resize(s.n);
     double m = 0.0;
@@ -323,11 +324,11 @@ SegmentBvh& SegmentBvh::operator=(SegmentBvh&&) noexcept = default;
 
 std::size_t SegmentBvh::size() const { return impl_->segments.size(); }
 
-void SegmentBvh::build(const SegmentsGeometryView& segments, const double* radius) {
+void SegmentBvh::build(const SegmentsView& segments, const double* radius) {
   constexpr const char* where = "SegmentBvh::build";
   if (segments.n > kMaxSegments) {
-    throw std::invalid_argument(std::string(where) + ": segments.n = " +
-                                std::to_string(segments.n) + "; allowed: < 2^32 - 1");
+    throw InputError(std::string(where) + ": segments.n", std::to_string(segments.n),
+                     "allowed: < 2^32 - 1");
   }
   require_segments(segments, where, "segments");
   require_radii(radius, segments.n, where);
@@ -344,14 +345,13 @@ void SegmentBvh::build(const SegmentsGeometryView& segments, const double* radiu
   }
 }
 
-void SegmentBvh::refit(const SegmentsGeometryView& segments, const double* radius) {
+void SegmentBvh::refit(const SegmentsView& segments, const double* radius) {
   constexpr const char* where = "SegmentBvh::refit";
   Impl& m = *impl_;
   if (segments.n != m.segments.size()) {
-    throw std::invalid_argument(
-        std::string(where) + ": segments.n = " + std::to_string(segments.n) +
-        "; refit needs the count of the " + "last build, " + std::to_string(m.segments.size()) +
-        " (call build for another count)");
+    throw InputError(std::string(where) + ": segments.n", std::to_string(segments.n),
+                     "refit needs the count of the last build, " +
+                         std::to_string(m.segments.size()) + " (call build for another count)");
   }
   require_segments(segments, where, "segments");
   require_radii(radius, segments.n, where);
@@ -373,9 +373,8 @@ void SegmentBvh::within(const PointsView& points, double radius_query, std::vect
   require_coordinates(points.y, points.n, where, "points.y");
   require_coordinates(points.z, points.n, where, "points.z");
   if (!std::isfinite(radius_query) || radius_query < 0.0 || radius_query > kMaxCoordinate) {
-    throw std::invalid_argument(std::string(where) +
-                                ": radius_query = " + format_number(radius_query) +
-                                "; allowed: finite, >= 0 and <= 1e15");
+    throw InputError(std::string(where) + ": radius_query", format_number(radius_query),
+                     "allowed: finite, >= 0 and <= 1e15");
   }
   detail::require_threads(threads, where);
   out.clear();
@@ -414,35 +413,36 @@ void SegmentBvh::within(const PointsView& points, double radius_query, std::vect
       }
     }
   };
-  detail::parallel_tiles(n_tiles, threads, run_tiles);
+  parallel_tiles(n_tiles, threads, run_tiles);
   std::size_t total = out.size();
   for (std::size_t t = 1; t < n_tiles; ++t) total += tiles[t].size();
   out.reserve(total);
   for (std::size_t t = 1; t < n_tiles; ++t) out.insert(out.end(), tiles[t].begin(), tiles[t].end());
 }
 
-void SegmentBvh::crossings(const SegmentsGeometryView& queries, const double normal[3],
+void SegmentBvh::crossings(const SegmentsView& queries, const double normal[3],
                            std::vector<Crossing>& out, double max_miss, int threads) const {
   constexpr const char* where = "SegmentBvh::crossings";
   require_segments(queries, where, "queries");
   if (normal == nullptr) {
-    throw std::invalid_argument(std::string(where) + ": normal is null; a 3-vector is required");
+    throw InputError(std::string(where) + ": normal", "null", "a 3-vector is required");
   }
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(normal[k])) {
-      throw std::invalid_argument(std::string(where) + ": normal[" + std::to_string(k) +
-                                  "] = " + format_number(normal[k]) + "; must be finite");
+      throw InputError(std::string(where) + ": normal[" + std::to_string(k) + "]",
+                       format_number(normal[k]), "must be finite");
     }
   }
   const double len = std::sqrt(dot3(normal, normal));
   if (!(len > 0.0) || !std::isfinite(len)) {
-    throw std::invalid_argument(std::string(where) + ": normal = (" + format_number(normal[0]) +
-                                ", " + format_number(normal[1]) + ", " + format_number(normal[2]) +
-                                "); a non-zero vector is required");
+    throw InputError(std::string(where) + ": normal",
+                     "(" + format_number(normal[0]) + ", " + format_number(normal[1]) + ", " +
+                         format_number(normal[2]) + ")",
+                     "a non-zero vector is required");
   }
   if (std::isnan(max_miss) || max_miss < 0.0) {
-    throw std::invalid_argument(std::string(where) + ": max_miss = " + format_number(max_miss) +
-                                "; allowed: >= 0 (infinity: no limit)");
+    throw InputError(std::string(where) + ": max_miss", format_number(max_miss),
+                     "allowed: >= 0 (infinity: no limit)");
   }
   detail::require_threads(threads, where);
   out.clear();
@@ -547,7 +547,7 @@ void SegmentBvh::crossings(const SegmentsGeometryView& queries, const double nor
       }
     }
   };
-  detail::parallel_tiles(n_tiles, threads, run_tiles);
+  parallel_tiles(n_tiles, threads, run_tiles);
   std::size_t total = out.size();
   for (std::size_t t = 1; t < n_tiles; ++t) total += tiles[t].size();
   out.reserve(total);

@@ -33,26 +33,13 @@
 #include <memory>
 #include <vector>
 
-#include "wake_kernels/soa.hpp"
+#include "wake_kernels/views.hpp"
 
 namespace rotorcraft::wake_kernels {
 
-// Straight segments a_i -> b_i, geometry only (no strengths, no cores). A zero-length segment
+// Segments are SegmentsView (views.hpp) of which only the geometry is read (strengths and core
+// radii are ignored; segments_geometry builds one from six arrays). A zero-length segment
 // (a_i == b_i) is a point.
-struct SegmentsGeometryView {
-  const double* ax = nullptr;
-  const double* ay = nullptr;
-  const double* az = nullptr;
-  const double* bx = nullptr;
-  const double* by = nullptr;
-  const double* bz = nullptr;
-  std::size_t n = 0;
-};
-
-// The geometry of a SegmentsView (strengths and cores dropped).
-inline SegmentsGeometryView geometry_of(const SegmentsView& s) {
-  return {s.ax, s.ay, s.az, s.bx, s.by, s.bz, s.n};
-}
 
 // One (point, segment) pair of SegmentBvh::within.
 //   t        = clamp(((p - a).(b - a)) / |b - a|^2, 0, 1)   (0 for a zero-length segment)
@@ -95,13 +82,13 @@ class SegmentBvh {
   // (Re)builds the BVH over `segments`, segment i inflated by radius[i] >= 0 (its own search
   // radius, added to the query radius of within(); radius == nullptr: 0 for all). The
   // coordinates are copied; the views may change or go away afterwards. Ids are the indices.
-  void build(const SegmentsGeometryView& segments, const double* radius = nullptr);
+  void build(const SegmentsView& segments, const double* radius = nullptr);
 
   // The same segment count with moved endpoints (and/or new radii): the bounds are recomputed
   // and the BVH refitted (Embree's refit builder: topology kept, so cheaper than build() but
   // possibly looser after large motions). Answers are identical to build()'s. segments.n
   // must equal the count of the last build() (0 before any build).
-  void refit(const SegmentsGeometryView& segments, const double* radius = nullptr);
+  void refit(const SegmentsView& segments, const double* radius = nullptr);
 
   // Number of segments of the last build / refit.
   std::size_t size() const;
@@ -123,7 +110,7 @@ class SegmentBvh {
   // length) have no isolated crossing and are not reported. The segments' search radii are
   // not used here. Builds a planar BVH of the projected segments for the call (O(n log n)),
   // so pass all query lines of one geometry in one call.
-  void crossings(const SegmentsGeometryView& queries, const double normal[3],
+  void crossings(const SegmentsView& queries, const double normal[3],
                  std::vector<Crossing>& out,
                  double max_miss = std::numeric_limits<double>::infinity(), int threads = 0) const;
 

@@ -2,6 +2,8 @@
 // docs/theory/vortex-elements.md; the seed reference is Part I section 3.1.
 #include "wake_kernels/reference.hpp"
 
+#include "base/gauss_legendre.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,7 +13,6 @@
 namespace rotorcraft::wake_kernels {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kInv4Pi = 0.25 / std::numbers::pi;
 
 Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
@@ -91,44 +92,13 @@ double atan_corner(double u, double w, double z) {
   return z > 0.0 ? s : -s;
 }
 
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre recurrence, to round-off).
+// The 16-point Gauss-Legendre rule on [-1, 1] of the base layer, computed once (the reference
+// allocates nothing per call). Its nodes are increasing; the sums below run over them in
+// decreasing order, the order of the rule this file had before it used the shared one, so the
+// far-field panel values are unchanged bitwise.
 constexpr int kGaussPoints = 16;
-struct GaussRule {
-  std::array<double, kGaussPoints> x{}, w{};
-};
-GaussRule make_gauss_rule() {
-  GaussRule g;
-  constexpr int n = kGaussPoints;
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
-    double dp = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double pk = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = pk;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    // Recompute the derivative at the converged node for the weight.
-    double p0 = 1.0, p1 = x;
-    for (int k = 2; k <= n; ++k) {
-      const double pk = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-      p0 = p1;
-      p1 = pk;
-    }
-    dp = n * (x * p1 - p0) / (x * x - 1.0);
-    g.x[i] = x;
-    g.w[i] = 2.0 / ((1.0 - x * x) * dp * dp);
-  }
-  return g;
-}
-const GaussRule& gauss_rule() {
-  static const GaussRule rule = make_gauss_rule();
+const numerics::Quadrature& gauss_rule() {
+  static const numerics::Quadrature rule = numerics::gauss_legendre(kGaussPoints, -1.0, 1.0);
   return rule;
 }
 
@@ -217,17 +187,20 @@ PanelCoefficients panel_sheet_closed_form(double x, double y, double z, double l
 //     t1: omega = x^ (lt - x')/(lt ls),  t2: x^ x'/(lt ls),
 //     s1: omega = -y^ (ls - y')/(lt ls), s3: -y^ y'/(lt ls).
 PanelCoefficients panel_sheet_quadrature(double x, double y, double z, double lt, double ls) {
-  const GaussRule& g = gauss_rule();
+  const numerics::Quadrature& g = gauss_rule();
+  // Node k of the decreasing order (see gauss_rule).
+  auto node = [&g](int k) { return g.nodes[kGaussPoints - 1 - k]; };
+  auto weight = [&g](int k) { return g.weights[kGaussPoints - 1 - k]; };
   PanelCoefficients c;
   for (int i = 0; i < kGaussPoints; ++i) {
-    const double xq = 0.5 * lt * (1.0 + g.x[i]);
+    const double xq = 0.5 * lt * (1.0 + node(i));
     const double u = x - xq;
     for (int j = 0; j < kGaussPoints; ++j) {
-      const double yq = 0.5 * ls * (1.0 + g.x[j]);
+      const double yq = 0.5 * ls * (1.0 + node(j));
       const double w = y - yq;
       const double r2 = u * u + w * w + z * z;
       // weight * dA / (4 pi lt ls R^3); dA = (lt/2)(ls/2) w_i w_j.
-      const double k = 0.25 * g.w[i] * g.w[j] * kInv4Pi / (r2 * std::sqrt(r2));
+      const double k = 0.25 * weight(i) * weight(j) * kInv4Pi / (r2 * std::sqrt(r2));
       // x^ x r = (0, -z, w), y^ x r = (z, 0, -u).
       const double kt1 = k * (lt - xq), kt2 = k * xq;
       const double ks1 = -k * (ls - yq), ks3 = -k * yq;

@@ -5,7 +5,7 @@
 
 namespace rotorcraft::aero {
 
-SectionLoads section_loads(const rotor::RadialPoint& p, const SectionOptions& o, double theta,
+SectionLoads section_loads(const RadialPoint& p, const SectionOptions& o, double theta,
                            double u_T, double u_P, double u_R) {
   SectionLoads s;
   if (o.linear) {

@@ -12,7 +12,7 @@
 // cos L = sqrt((u_T^2 + u_P^2) / (u_T^2 + u_P^2 + u_R^2)).
 // No lift outboard of the tip-loss radius B (the point is then not `lifting`).
 // Forces per unit span / (rho (Omega R)^2 R) (the density factor 1 is implicit), moment / R.
-#include "core/rotor/rotor_model.hpp"
+#include "core/aero/radial_point.hpp"
 
 namespace rotorcraft::aero {
 
@@ -38,7 +38,7 @@ struct SectionOptions {
 // Linear model: alpha = theta + theta_ZL - u_P / u_T, L = 1/2 a c (u_T^2 (theta + theta_ZL) -
 // u_P u_T), D = 1/2 c c_d0 u_T^2, F_z = L, F_x = L u_P / u_T + D (small inflow angle).
 // theta: pitch of the section (collective + twist + cyclic + couplings), rad, without theta_ZL.
-SectionLoads section_loads(const rotor::RadialPoint& p, const SectionOptions& options,
+SectionLoads section_loads(const RadialPoint& p, const SectionOptions& options,
                            double theta, double u_T, double u_P, double u_R);
 
 }  // namespace rotorcraft::aero

@@ -13,7 +13,7 @@
 #include <string>
 #include <utility>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::airfoil {
 

@@ -22,7 +22,7 @@
 #include <system_error>
 #include <vector>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::airfoil {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::airfoil {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/io/case_input.hpp"
 
 namespace rotorcraft::io {

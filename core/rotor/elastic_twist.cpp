@@ -3,7 +3,7 @@
 // in docs/theory/elastic-blade-pitch.md).
 #include <cmath>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/rotor/elastic_blade.hpp"
 
 namespace rotorcraft::rotor {

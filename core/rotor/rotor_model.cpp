@@ -4,18 +4,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
-#include "core/numerics/gauss_legendre.hpp"
+#include "base/error.hpp"
+#include "base/gauss_legendre.hpp"
 
 namespace rotorcraft::rotor {
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
-
-airfoil::Coefficients lerp(const airfoil::Coefficients& a, const airfoil::Coefficients& b,
-                           double w) {
-  return {a.cl + w * (b.cl - a.cl), a.cd + w * (b.cd - a.cd), a.cm + w * (b.cm - a.cm)};
-}
 
 // Integrals of the mass distribution m*(r) outboard of a hinge at e, by Gauss quadrature on the
 // table segments (exact for the piecewise-linear m* times polynomials of degree <= 3).
@@ -46,12 +41,6 @@ void uniform_blade(double inertia, double e, HingeDof& dof) {
 }
 
 }  // namespace
-
-airfoil::Coefficients RadialAirfoil::evaluate(double alpha, double mach) const {
-  const auto a = inner->evaluate(alpha, mach);
-  if (outer == nullptr || w == 0.0) return a;
-  return lerp(a, outer->evaluate(alpha, mach), w);
-}
 
 bool RotorModel::flap_harmonic_allowed(int n) const {
   switch (hub_type) {

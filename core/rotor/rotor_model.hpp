@@ -11,31 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "core/aero/radial_point.hpp"
 #include "core/airfoil/airfoil_table.hpp"
 #include "core/io/case_input.hpp"
 
 namespace rotorcraft::rotor {
 
-// Airfoil at a radial point: linear interpolation of the coefficients of the two neighbouring
-// stations (weight w on `outer`).
-struct RadialAirfoil {
-  const airfoil::AirfoilTable* inner = nullptr;
-  const airfoil::AirfoilTable* outer = nullptr;
-  double w = 0.0;
-  airfoil::Coefficients evaluate(double alpha, double mach) const;
-};
-
-struct RadialPoint {
-  double r = 0;            // r / R
-  double weight = 0;       // quadrature weight (dr)
-  double chord = 0;        // c / R
-  double twist = 0;        // rad, added to the collective
-  double zero_lift = 0;    // theta_ZL, rad
-  double x_A = 0;          // aerodynamic centre aft of the elastic axis, / R
-  double tip_relief = 1;   // f_M
-  bool lifting = true;     // false outboard of r = B (drag only)
-  RadialAirfoil airfoil;
-};
+// The blade section types live in core/aero (below rotor); the rotor names stay.
+using RadialAirfoil = aero::RadialAirfoil;
+using RadialPoint = aero::RadialPoint;
 
 // One rigid hinged degree of freedom (flap or lag) about a hinge at offset e.
 struct HingeDof {

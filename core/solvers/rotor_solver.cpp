@@ -1,6 +1,6 @@
 #include "core/solvers/rotor_solver.hpp"
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/rotor/elastic_blade.hpp"
 #include "core/structure/case_modes.hpp"
 

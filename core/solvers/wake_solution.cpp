@@ -4,7 +4,7 @@
 // at the airframe, the other rotor's hub, or anywhere in the flow).
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/solvers/rotor_solver.hpp"
 #include "core/wake/blade_vortex.hpp"
 #include "core/wake/vortex_lattice.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::structure {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::structure {
 namespace {

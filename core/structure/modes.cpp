@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
-#include "core/numerics/gauss_legendre.hpp"
+#include "base/error.hpp"
+#include "base/gauss_legendre.hpp"
 #include "core/structure/beam_functions.hpp"
 
 namespace rotorcraft::structure {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "wake_kernels/proximity.hpp"
 
 namespace rotorcraft::wake {
@@ -28,9 +28,9 @@ BladeVortexPassages blade_vortex_passages(const LatticeOptions& o, double r_root
       ax[k] = a[0]; ay[k] = a[1]; az[k] = a[2];
       bx[k] = b[0]; by[k] = b[1]; bz[k] = b[2];
     }
-    const wake_kernels::SegmentsGeometryView vortex{ax.data(), ay.data(), az.data(),
-                                                    bx.data(), by.data(), bz.data(),
-                                                    static_cast<std::size_t>(K)};
+    const wake_kernels::SegmentsView vortex = wake_kernels::segments_geometry(
+        ax.data(), ay.data(), az.data(), bx.data(), by.data(), bz.data(),
+        static_cast<std::size_t>(K));
     // The vortex moves from one azimuth to the next with the same segment count: refit.
     if (l == 0)
       bvh.build(vortex);
@@ -46,9 +46,9 @@ BladeVortexPassages blade_vortex_passages(const LatticeOptions& o, double r_root
       dy[m] = o.tip_radius * std::sin(psi);
       dz[m] = blade_height(o, lm, o.tip_radius);
     }
-    const wake_kernels::SegmentsGeometryView blades{cx.data(), cy.data(), cz.data(), dx.data(),
-                                                    dy.data(), dz.data(),
-                                                    static_cast<std::size_t>(N)};
+    const wake_kernels::SegmentsView blades = wake_kernels::segments_geometry(
+        cx.data(), cy.data(), cz.data(), dx.data(), dy.data(), dz.data(),
+        static_cast<std::size_t>(N));
     bvh.crossings(blades, normal, crossings);
     std::vector<Passage> here;
     for (const auto& c : crossings) {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
-#include "core/common/parallel.hpp"
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "core/wake/free_wake_detail.hpp"
 
 namespace rotorcraft::wake {

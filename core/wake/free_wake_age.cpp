@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
-#include "core/common/parallel.hpp"
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "core/wake/free_wake.hpp"
 #include "core/wake/free_wake_detail.hpp"
-#include "wake_kernels/reference.hpp"
+#include "wake_kernels/nbody.hpp"
 
 namespace rotorcraft::wake {
 namespace {
@@ -44,6 +44,33 @@ double distance_to_segment(const Point3& p, const Point3& a, const Point3& b) {
   return std::sqrt(h2);
 }
 
+
+// A few segments gathered for one velocity at one point (the near / far economy below): SoA
+// buffers reused between evaluations (one per thread), evaluated by the optimised
+// single-point kernel in index order.
+struct SegmentBatch {
+  std::vector<double> ax, ay, az, bx, by, bz, gamma, core;
+  void clear() {
+    for (auto* v : {&ax, &ay, &az, &bx, &by, &bz, &gamma, &core}) v->clear();
+  }
+  void add(const Point3& a, const Point3& b, double strength, double rc) {
+    ax.push_back(a[0]);
+    ay.push_back(a[1]);
+    az.push_back(a[2]);
+    bx.push_back(b[0]);
+    by.push_back(b[1]);
+    bz.push_back(b[2]);
+    gamma.push_back(strength);
+    core.push_back(rc);
+  }
+  Point3 velocity(const Point3& p, const wake_kernels::CoreParameters& model) const {
+    const wake_kernels::SegmentsView s{ax.data(), ay.data(), az.data(), bx.data(),
+                                       by.data(), bz.data(), gamma.data(), nullptr,
+                                       core.data(), ax.size()};
+    const wake_kernels::Velocity v = wake_kernels::induced_velocity_at(p[0], p[1], p[2], s, model);
+    return {v.x, v.y, v.z};
+  }
+};
 
 }  // namespace
 
@@ -185,7 +212,8 @@ FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vect
             interactions += static_cast<double>(f.size());
             // The tip-vortex segments near the element, recomputed until its next update.
             s.near.clear();
-            Point3 near{};
+            thread_local SegmentBatch batch;
+            batch.clear();
             for (std::size_t i = 0; i < f.size(); ++i) {
               if (f.node_a[i] < 0 || f.node_b[i] < 0) continue;  // not a free tip segment
               const int na = f.node_a[i], K1 = K + 1;
@@ -194,9 +222,9 @@ FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vect
               const Point3 a{f.ax[i], f.ay[i], f.az[i]}, bb{f.bx[i], f.by[i], f.bz[i]};
               if (distance_to_segment(p, a, bb) > options.near_radius) continue;
               s.near.push_back({wrap(la - ka), ka, f.strength[i], f.core[i]});
-              near = add(near, wake_kernels::segment_velocity(p, a, bb, f.strength[i],
-                                                              f.core[i], o.core));
+              batch.add(a, bb, f.strength[i], f.core[i]);
             }
+            const Point3 near = batch.velocity(p, o.core);
             s.far = {u[0] - near[0], vv[0] - near[1], w[0] - near[2]};
             s.steps = 0;
             s.valid = true;
@@ -204,13 +232,13 @@ FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vect
           } else {
             const detail::KernelTimer timer(kernel_seconds);
             s.steps += 1;
-            v = s.far;
+            thread_local SegmentBatch batch;
+            batch.clear();
             for (const NearSegment& n : s.near) {
               const int ka = n.age + s.steps;
               if (ka + 1 > K) continue;
-              const Point3& a = nodes[at(n.creation + ka, ka)];
-              const Point3& bb = nodes[at(n.creation + ka, ka + 1)];
-              v = add(v, wake_kernels::segment_velocity(p, a, bb, n.strength, n.core, o.core));
+              batch.add(nodes[at(n.creation + ka, ka)], nodes[at(n.creation + ka, ka + 1)],
+                        n.strength, n.core);
             }
             // The wake created since the last full evaluation (ages below `steps`).
             std::size_t created = 0;
@@ -218,10 +246,10 @@ FreeWakeResult integrate_tip_vortex_age(const LatticeOptions& o, const std::vect
               if (f.age[i] >= s.steps) continue;
               ++created;
               f.refresh(nodes, i);
-              v = add(v, wake_kernels::segment_velocity(p, {f.ax[i], f.ay[i], f.az[i]},
-                                                        {f.bx[i], f.by[i], f.bz[i]},
-                                                        f.strength[i], f.core[i], o.core));
+              batch.add({f.ax[i], f.ay[i], f.az[i]}, {f.bx[i], f.by[i], f.bz[i]}, f.strength[i],
+                        f.core[i]);
             }
+            v = add(s.far, batch.velocity(p, o.core));
             interactions += static_cast<double>(s.near.size() + created);
           }
           V[l] = add(add(mu, v), detail::local_induction(o, nodes, gamma, li, b));

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
-#include "core/common/parallel.hpp"
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "core/wake/lifting_surface.hpp"
-#include "wake_kernels/reference.hpp"
+#include "wake_kernels/nbody.hpp"
 
 namespace rotorcraft::wake {
 
@@ -33,12 +33,12 @@ long long correct_vortex_encounters(const LatticeOptions& o, const std::vector<d
       const double er[2] = {std::cos(psi), std::sin(psi)};  // blade span direction
       std::vector<double>& c = C[l];
       for (std::size_t p = 0; p < P; ++p) {
-        const wake_kernels::Vec3 point{r[p] * er[0], r[p] * er[1],
-                                       blade_height(o, static_cast<int>(l), r[p])};
+        const double point[3] = {r[p] * er[0], r[p] * er[1],
+                                 blade_height(o, static_cast<int>(l), r[p])};
         const double semichord = 0.5 * chord[p], cutoff = options.cutoff_chords * chord[p];
         for (std::size_t i = 0; i < s.size(); ++i) {
           if (!s.tip[i] || s.age[i] < first_passage) continue;
-          const wake_kernels::Vec3 a{s.ax[i], s.ay[i], s.az[i]}, b{s.bx[i], s.by[i], s.bz[i]};
+          const double a[3] = {s.ax[i], s.ay[i], s.az[i]}, b[3] = {s.bx[i], s.by[i], s.bz[i]};
           double ab[3], ap[3], L2 = 0, t = 0;
           for (int d = 0; d < 3; ++d) {
             ab[d] = b[d] - a[d];
@@ -67,8 +67,12 @@ long long correct_vortex_encounters(const LatticeOptions& o, const std::vector<d
           const double weight = std::clamp(2.0 * (cutoff - dist) / cutoff, 0.0, 1.0);
           const double factor = weight * (lifting_surface_ratio(x, h, A) - 1.0);
           if (factor == 0.0) continue;
-          const auto v = wake_kernels::segment_velocity(point, a, b, s.weight[i], s.core[i],
-                                                        o.core);
+          // The segment's velocity per unit unknown (the optimised single-point kernel).
+          const wake_kernels::SegmentsView one{a,     a + 1, a + 2, b, b + 1, b + 2, &s.weight[i],
+                                               nullptr, &s.core[i], 1};
+          const wake_kernels::Velocity w =
+              wake_kernels::induced_velocity_at(point[0], point[1], point[2], one, o.core);
+          const double v[3] = {w.x, w.y, w.z};
           const std::size_t u = static_cast<std::size_t>(s.index[i]);
           for (int d = 0; d < 3; ++d) c[(3 * p + d) * U + u] += factor * v[d];
           ++corrected;

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <numbers>
 
-#include "core/common/error.hpp"
-#include "core/common/parallel.hpp"
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "wake_kernels/influence.hpp"
 #include "wake_kernels/nbody.hpp"
 
@@ -270,25 +270,17 @@ std::vector<double> lattice_influence(const LatticeOptions& o, int l, const std:
   const std::size_t P = x.size();
   const std::size_t U = static_cast<std::size_t>(o.unknowns());
   std::vector<double> c(3 * P * U, 0.0);
-  wake_kernels::TargetPoints t;
-  t.x = {x.data(), 1};
-  t.y = {y.data(), 1};
-  t.z = {z.data(), 1};
-  t.n = P;
+  const wake_kernels::PointsView t{x.data(), y.data(), z.data(), P};
   std::vector<std::int64_t> idx(s.index.begin(), s.index.end());
-  wake_kernels::InfluenceSegments seg;
-  seg.ax = {s.ax.data(), 1}; seg.ay = {s.ay.data(), 1}; seg.az = {s.az.data(), 1};
-  seg.bx = {s.bx.data(), 1}; seg.by = {s.by.data(), 1}; seg.bz = {s.bz.data(), 1};
-  seg.core_radius = {s.core.data(), 1};
-  seg.start_index = idx.data();
-  seg.end_index = idx.data();
-  seg.start_weight = {s.weight.data(), 1};
-  seg.end_weight = {s.weight.data(), 1};
-  seg.n = s.size();
+  const wake_kernels::SegmentsView seg{s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(),
+                                       s.by.data(), s.bz.data(), nullptr,     nullptr,
+                                       s.core.data(), s.size()};
+  const wake_kernels::SegmentUnknowns unknowns{idx.data(), idx.data(), s.weight.data(),
+                                               s.weight.data()};
   wake_kernels::InfluenceOptions opt;
   opt.core = o.core;
   opt.threads = threads;
-  wake_kernels::influence_matrix(t, seg, U, c.data(), opt);
+  wake_kernels::influence_matrix(t, seg, unknowns, U, c.data(), opt);
   return c;
 }
 
@@ -399,18 +391,11 @@ void LatticeField::velocity(const double* x, const double* y, const double* z, s
                             double* u, double* v, double* w, int threads,
                             wake_kernels::Precision precision,
                             const wake_kernels::CoreParameters& core_model) const {
-  wake_kernels::TargetPoints t;
-  t.x = {x, 1};
-  t.y = {y, 1};
-  t.z = {z, 1};
-  t.n = n;
-  wake_kernels::SegmentSet seg;
-  seg.ax = {ax.data(), 1}; seg.ay = {ay.data(), 1}; seg.az = {az.data(), 1};
-  seg.bx = {bx.data(), 1}; seg.by = {by.data(), 1}; seg.bz = {bz.data(), 1};
-  seg.gamma_a = {strength.data(), 1};
-  seg.core_radius = {core.data(), 1};
-  seg.n = size();
-  wake_kernels::VelocityField out{u, v, w, 1, n};
+  const wake_kernels::PointsView t{x, y, z, n};
+  const wake_kernels::SegmentsView seg{ax.data(), ay.data(), az.data(), bx.data(),
+                                       by.data(), bz.data(), strength.data(), nullptr,
+                                       core.data(), size()};
+  const wake_kernels::VelocityView out{u, v, w, n};
   wake_kernels::NBodyOptions opt;
   opt.core = core_model;
   opt.threads = threads;

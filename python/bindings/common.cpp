@@ -1,6 +1,6 @@
 // rotorcraft (common): solver status and the thread-count setting.
 #include "bindings.hpp"
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/common/status.hpp"
 
 namespace py = pybind11;

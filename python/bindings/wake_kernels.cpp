@@ -90,7 +90,7 @@ py::array_t<double> induced_velocity(const DoubleArray& points, const DoubleArra
                                      const DoubleArray& core_radius, const std::string& core,
                                      double vatistas_n, int threads, const std::string& precision) {
   const py::ssize_t n_seg = require_points_and_segments(points, seg_start, seg_end);
-  wk::SegmentSet s;
+  wk::SegmentsView s;
   s.ax = column(seg_start, 0);
   s.ay = column(seg_start, 1);
   s.az = column(seg_start, 2);
@@ -122,9 +122,10 @@ py::array_t<double> induced_velocity(const DoubleArray& points, const DoubleArra
   const py::ssize_t n = points.shape(0);
   py::array_t<double> out({n, py::ssize_t{3}});
   double* o = out.mutable_data();
-  wk::TargetPoints t{column(points, 0), column(points, 1), column(points, 2),
-                     static_cast<std::size_t>(n)};
-  wk::VelocityField v{o, o + 1, o + 2, 3, static_cast<std::size_t>(n)};
+  const wk::PointsView t{column(points, 0), column(points, 1), column(points, 2),
+                         static_cast<std::size_t>(n)};
+  // Rows of the C-contiguous (n, 3) result: stride 3, zero-copy.
+  const wk::VelocityView v{{o, 3}, {o + 1, 3}, {o + 2, 3}, static_cast<std::size_t>(n)};
   {
     py::gil_scoped_release release;
     wk::induced_velocity(t, s, v, opt);
@@ -151,7 +152,8 @@ py::array_t<double> influence_matrix(const DoubleArray& points, const DoubleArra
   };
   require_per_segment(start_index, "start_index");
   require_per_segment(end_index, "end_index");
-  wk::InfluenceSegments s;
+  wk::SegmentsView s;
+  wk::SegmentUnknowns u;
   s.ax = column(seg_start, 0);
   s.ay = column(seg_start, 1);
   s.az = column(seg_start, 2);
@@ -159,15 +161,15 @@ py::array_t<double> influence_matrix(const DoubleArray& points, const DoubleArra
   s.by = column(seg_end, 1);
   s.bz = column(seg_end, 2);
   s.core_radius = radius_view(core_radius, n_seg);
-  s.start_index = start_index.data();
-  s.end_index = end_index.data();
+  u.start_index = start_index.data();
+  u.end_index = end_index.data();
   if (start_weight) {
     require_per_segment(*start_weight, "start_weight");
-    s.start_weight = {start_weight->data(), 1};
+    u.start_weight = {start_weight->data(), 1};
   }
   if (end_weight) {
     require_per_segment(*end_weight, "end_weight");
-    s.end_weight = {end_weight->data(), 1};
+    u.end_weight = {end_weight->data(), 1};
   }
   s.n = static_cast<std::size_t>(n_seg);
   wk::InfluenceOptions opt;
@@ -175,12 +177,12 @@ py::array_t<double> influence_matrix(const DoubleArray& points, const DoubleArra
   opt.threads = threads;
   const py::ssize_t n = points.shape(0);
   py::array_t<double> out({n, py::ssize_t{3}, static_cast<py::ssize_t>(n_unknowns)});
-  wk::TargetPoints t{column(points, 0), column(points, 1), column(points, 2),
-                     static_cast<std::size_t>(n)};
+  const wk::PointsView t{column(points, 0), column(points, 1), column(points, 2),
+                         static_cast<std::size_t>(n)};
   double* c = out.mutable_data();
   {
     py::gil_scoped_release release;
-    wk::influence_matrix(t, s, static_cast<std::size_t>(n_unknowns), c, opt);
+    wk::influence_matrix(t, s, u, static_cast<std::size_t>(n_unknowns), c, opt);
   }
   return out;
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/airfoil/airfoil_table.hpp"
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::airfoil {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "core/airfoil/c81.hpp"
 #include "core/airfoil/naca0012.hpp"
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::airfoil {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/airfoil/naca0012.hpp"
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::airfoil {
 namespace {

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "tests/cpp/support/cases.hpp"
 

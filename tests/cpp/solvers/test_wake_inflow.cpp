@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/solvers/trim.hpp"
 #include "tests/cpp/support/cases.hpp"
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/structure/blade_properties.hpp"
 #include "core/structure/modes.hpp"
 #include "tests/cpp/structure/beam_fe_reference.hpp"

@@ -162,7 +162,7 @@ Result run(const Problem& pr, bool linear, const CoreParameters& core, Precision
   opt.precision = precision;
   opt.threads = threads;
   induced_velocity(PointsView{pr.px.data(), pr.py.data(), pr.pz.data(), n}, s,
-                   VelocityOut{r.x.data(), r.y.data(), r.z.data(), n}, opt);
+                   VelocityView{r.x.data(), r.y.data(), r.z.data(), n}, opt);
   return r;
 }
 
@@ -274,6 +274,36 @@ TEST(WakeKernelsNBody, DoubleEqualsReferenceAllCoresOneAndTwoThreads) {
   }
 }
 
+// The single-point kernel (what production code calls for a few segments at one point) is the
+// N-body sum for one target: bitwise equal to induced_velocity for every target, every core
+// model, constant and linear strength (283 segments: several of its 64-segment record chunks),
+// hence within kTolDouble of the reference like it.
+TEST(WakeKernelsNBody, SinglePointEqualsNBodyBitwise) {
+  const Problem pr = random_problem(97, 283, 13, {1e-8, 1e-3, 1e-1}, true);
+  for (bool linear : {false, true}) {
+    for (const CoreParameters& core : all_cores()) {
+      const Result r = run(pr, linear, core, Precision::float64, 1);
+      const SegmentsView s{pr.ax.data(), pr.ay.data(), pr.az.data(), pr.bx.data(),
+                           pr.by.data(), pr.bz.data(), pr.ga.data(),
+                           linear ? pr.gb.data() : nullptr, pr.rc.data(), pr.segments()};
+      for (std::size_t i = 0; i < pr.targets(); ++i) {
+        const Velocity v = induced_velocity_at(pr.px[i], pr.py[i], pr.pz[i], s, core);
+        EXPECT_EQ(std::memcmp(&v.x, &r.x[i], sizeof(double)), 0) << core_name(core) << " " << i;
+        EXPECT_EQ(std::memcmp(&v.y, &r.y[i], sizeof(double)), 0) << core_name(core) << " " << i;
+        EXPECT_EQ(std::memcmp(&v.z, &r.z[i], sizeof(double)), 0) << core_name(core) << " " << i;
+      }
+    }
+  }
+  const SegmentsView none{};
+  const Velocity zero = induced_velocity_at(0.1, 0.2, 0.3, none, kDistributed);
+  EXPECT_EQ(zero.x, 0.0);
+  EXPECT_EQ(zero.y, 0.0);
+  EXPECT_EQ(zero.z, 0.0);
+  SegmentsView bad = none;
+  bad.n = 1;  // null arrays for one segment
+  EXPECT_THROW(induced_velocity_at(0.0, 0.0, 0.0, bad, kDistributed), std::invalid_argument);
+}
+
 // Float arithmetic with double accumulation: 1e-5; targets no closer than 1e-2 of a length
 // (see kTolFloat), degenerate targets (exactly on the lines) still give finite values.
 TEST(WakeKernelsNBody, FloatEqualsReferenceAllCoresOneAndTwoThreads) {
@@ -358,8 +388,8 @@ TEST(WakeKernelsNBody, StridedInputsEqualSoA) {
   Problem soa = pr;
   std::fill(soa.rc.begin(), soa.rc.end(), rc);
   for (Precision prec : {Precision::float64, Precision::float32}) {
-    TargetPoints t{{pts.data(), 3}, {pts.data() + 1, 3}, {pts.data() + 2, 3}, n};
-    SegmentSet s;
+    PointsView t{{pts.data(), 3}, {pts.data() + 1, 3}, {pts.data() + 2, 3}, n};
+    SegmentsView s;
     s.ax = {a.data(), 3};
     s.ay = {a.data() + 1, 3};
     s.az = {a.data() + 2, 3};
@@ -372,7 +402,8 @@ TEST(WakeKernelsNBody, StridedInputsEqualSoA) {
     s.n = m;
     NBodyOptions opt;
     opt.precision = prec;
-    induced_velocity(t, s, VelocityField{out.data(), out.data() + 1, out.data() + 2, 3, n}, opt);
+    induced_velocity(t, s, VelocityView{{out.data(), 3}, {out.data() + 1, 3}, {out.data() + 2, 3}, n},
+                     opt);
     const Result r = run(soa, true, kDistributed, prec, 1);
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_EQ(std::memcmp(&out[3 * i], &r.x[i], sizeof(double)), 0) << i;
@@ -404,7 +435,7 @@ TEST(WakeKernelsNBody, BadInputThrowsNamingTheArgument) {
                    p.bz.data(), p.ga.data(), nullptr,     p.rc.data(), p.segments()};
     try {
       induced_velocity(PointsView{p.px.data(), p.py.data(), p.pz.data(), p.targets()}, s,
-                       VelocityOut{x.data(), y.data(), z.data(), out_n}, opt);
+                       VelocityView{x.data(), y.data(), z.data(), out_n}, opt);
       ADD_FAILURE() << "no exception for " << needle;
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -429,7 +460,7 @@ TEST(WakeKernelsNBody, BadInputThrowsNamingTheArgument) {
   expect_message(nan_g, ok, nan_g.targets(), "gamma_a[3]");
   NBodyOptions bad_threads;
   bad_threads.threads = -2;
-  expect_message(pr, bad_threads, pr.targets(), "threads = -2");
+  expect_message(pr, bad_threads, pr.targets(), "threads: got -2");
   NBodyOptions bad_n;
   bad_n.core = vatistas(0.5);
   expect_message(pr, bad_n, pr.targets(), "vatistas_exponent");
@@ -516,7 +547,8 @@ std::vector<double> run_influence(const InfluenceProblem& ip, const CoreParamete
                                   int threads) {
   const Problem& g = ip.geometry;
   std::vector<double> c(3 * g.targets() * ip.unknowns, -7.0);
-  InfluenceSegments s;
+  SegmentsView s;
+  SegmentUnknowns u;
   s.ax = {g.ax.data(), 1};
   s.ay = {g.ay.data(), 1};
   s.az = {g.az.data(), 1};
@@ -524,16 +556,16 @@ std::vector<double> run_influence(const InfluenceProblem& ip, const CoreParamete
   s.by = {g.by.data(), 1};
   s.bz = {g.bz.data(), 1};
   s.core_radius = {g.rc.data(), 1};
-  s.start_index = ip.ia.data();
-  s.end_index = ip.ib.data();
-  s.start_weight = {ip.wa.data(), 1};
-  s.end_weight = {ip.wb.data(), 1};
+  u.start_index = ip.ia.data();
+  u.end_index = ip.ib.data();
+  u.start_weight = {ip.wa.data(), 1};
+  u.end_weight = {ip.wb.data(), 1};
   s.n = g.segments();
-  TargetPoints t{{g.px.data(), 1}, {g.py.data(), 1}, {g.pz.data(), 1}, g.targets()};
+  PointsView t{{g.px.data(), 1}, {g.py.data(), 1}, {g.pz.data(), 1}, g.targets()};
   InfluenceOptions opt;
   opt.core = core;
   opt.threads = threads;
-  influence_matrix(t, s, ip.unknowns, c.data(), opt);
+  influence_matrix(t, s, u, ip.unknowns, c.data(), opt);
   return c;
 }
 
@@ -623,7 +655,7 @@ TEST(WakeKernelsInfluence, BadIndicesAndWeightsThrow) {
     run_influence(ip, kDistributed, 1);
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("end_index[4] = 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("end_index[4]: got 3"), std::string::npos) << e.what();
   }
   ip = random_influence(5, 6, 3, 23);
   ip.ia[0] = -1;

@@ -39,8 +39,9 @@ struct Segs {
     r.push_back(rr);
   }
   std::size_t n() const { return ax.size(); }
-  SegmentsGeometryView view() const {
-    return {ax.data(), ay.data(), az.data(), bx.data(), by.data(), bz.data(), n()};
+  SegmentsView view() const {
+    return segments_geometry(ax.data(), ay.data(), az.data(), bx.data(), by.data(), bz.data(),
+                             n());
   }
 };
 
@@ -317,16 +318,16 @@ TEST(Proximity, EmptyInputs) {
   EXPECT_TRUE(got.empty());
   bvh.within(p.view(), 10.0, got);
   EXPECT_EQ(got.size(), s.n());
-  bvh.build(SegmentsGeometryView{});
+  bvh.build(SegmentsView{});
   bvh.within(p.view(), 10.0, got);
   EXPECT_TRUE(got.empty());
-  bvh.refit(SegmentsGeometryView{});  // same count (0)
+  bvh.refit(SegmentsView{});  // same count (0)
   std::vector<Crossing> xs{{}};
   const double n[3] = {0.0, 0.0, 1.0};
   bvh.crossings(s.view(), n, xs);
   EXPECT_TRUE(xs.empty());
   bvh.build(s.view());
-  bvh.crossings(SegmentsGeometryView{}, n, xs);
+  bvh.crossings(SegmentsView{}, n, xs);
   EXPECT_TRUE(xs.empty());
 }
 
@@ -689,7 +690,7 @@ TEST(Proximity, BadInputThrowsNamingTheArgument) {
   bad = s;
   bad.ay[1] = 1e20;  // beyond what the float BVH holds
   expect_invalid([&] { bvh.build(bad.view()); }, "segments.ay[1]");
-  SegmentsGeometryView nullv = s.view();
+  SegmentsView nullv = s.view();
   nullv.by = nullptr;
   expect_invalid([&] { bvh.build(nullv); }, "segments.by");
 
@@ -700,7 +701,7 @@ TEST(Proximity, BadInputThrowsNamingTheArgument) {
   expect_invalid([&] { bvh.refit(s.view(), r.data()); }, "radius[2]");
 
   // Mismatched sizes: refit with another count.
-  SegmentsGeometryView fewer = s.view();
+  SegmentsView fewer = s.view();
   fewer.n = 19;
   expect_invalid([&] { bvh.refit(fewer); }, "segments.n");
 

@@ -1,5 +1,6 @@
 #pragma once
-// Gauss-Legendre quadrature nodes and weights on an interval (Golub-Welsch would be overkill:
+// Gauss-Legendre quadrature nodes and weights on an interval (base layer: the one rule of the
+// project, used by core/ and by wake_kernels/reference.cpp) (Golub-Welsch would be overkill:
 // Newton iteration on the Legendre recurrence converges to machine precision in a few steps).
 #include <vector>
 

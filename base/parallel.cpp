@@ -1,14 +1,12 @@
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 
+#include <map>
 #include <memory>
 #include <mutex>
 
-#include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/info.h>
-#include <tbb/parallel_for.h>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft {
 namespace {
@@ -43,5 +41,16 @@ void parallel_for(std::size_t n, std::size_t grain,
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                     [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
 }
+
+namespace detail {
+tbb::task_arena& arena_for(int threads) {
+  static std::mutex mutex;
+  static auto* arenas = new std::map<int, std::unique_ptr<tbb::task_arena>>();
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<tbb::task_arena>& a = (*arenas)[threads];
+  if (!a) a = std::make_unique<tbb::task_arena>(threads);
+  return *a;
+}
+}  // namespace detail
 
 }  // namespace rotorcraft

@@ -1,9 +1,9 @@
-#include "core/numerics/gauss_legendre.hpp"
+#include "base/gauss_legendre.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::numerics {
 

@@ -1,4 +1,4 @@
-// Gauss-Legendre quadrature (core/numerics/gauss_legendre.hpp): exactness to degree 2n - 1,
+// Gauss-Legendre quadrature (base/gauss_legendre.hpp): exactness to degree 2n - 1,
 // weights, node ordering and placement, for n = 1..40 on several intervals.
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/common/error.hpp"
-#include "core/numerics/gauss_legendre.hpp"
+#include "base/error.hpp"
+#include "base/gauss_legendre.hpp"
 
 namespace rotorcraft::numerics {
 namespace {
