@@ -63,6 +63,14 @@ wk::CoreParameters core_parameters(const std::string& core, double vatistas_n) {
 // Column k of a C-contiguous (n, 3) array.
 wk::StridedArray column(const DoubleArray& a, int k) { return {a.data() + k, 3}; }
 
+// The segments seg_start -> seg_end ((S, 3) each, checked) as zero-copy strided columns.
+wk::SegmentsView segment_geometry(const DoubleArray& seg_start, const DoubleArray& seg_end,
+                                  py::ssize_t n_seg) {
+  return wk::segments_geometry(column(seg_start, 0), column(seg_start, 1), column(seg_start, 2),
+                               column(seg_end, 0), column(seg_end, 1), column(seg_end, 2),
+                               static_cast<std::size_t>(n_seg));
+}
+
 // Core radius: a 0-d array (one radius, stride 0) or (S,).
 wk::StridedArray radius_view(const DoubleArray& rc, py::ssize_t n_seg) {
   if (rc.ndim() == 0 || (rc.ndim() == 1 && rc.shape(0) == 1 && n_seg != 1)) return {rc.data(), 0};
@@ -90,14 +98,7 @@ py::array_t<double> induced_velocity(const DoubleArray& points, const DoubleArra
                                      const DoubleArray& core_radius, const std::string& core,
                                      double vatistas_n, int threads, const std::string& precision) {
   const py::ssize_t n_seg = require_points_and_segments(points, seg_start, seg_end);
-  wk::SegmentsView s;
-  s.ax = column(seg_start, 0);
-  s.ay = column(seg_start, 1);
-  s.az = column(seg_start, 2);
-  s.bx = column(seg_end, 0);
-  s.by = column(seg_end, 1);
-  s.bz = column(seg_end, 2);
-  s.n = static_cast<std::size_t>(n_seg);
+  wk::SegmentsView s = segment_geometry(seg_start, seg_end, n_seg);
   if (gamma.ndim() == 1 && gamma.shape(0) == n_seg) {
     s.gamma_a = {gamma.data(), 1};
   } else if (gamma.ndim() == 2 && gamma.shape(0) == n_seg && gamma.shape(1) == 2) {
@@ -152,14 +153,8 @@ py::array_t<double> influence_matrix(const DoubleArray& points, const DoubleArra
   };
   require_per_segment(start_index, "start_index");
   require_per_segment(end_index, "end_index");
-  wk::SegmentsView s;
+  wk::SegmentsView s = segment_geometry(seg_start, seg_end, n_seg);
   wk::SegmentUnknowns u;
-  s.ax = column(seg_start, 0);
-  s.ay = column(seg_start, 1);
-  s.az = column(seg_start, 2);
-  s.bx = column(seg_end, 0);
-  s.by = column(seg_end, 1);
-  s.bz = column(seg_end, 2);
   s.core_radius = radius_view(core_radius, n_seg);
   u.start_index = start_index.data();
   u.end_index = end_index.data();
@@ -171,7 +166,6 @@ py::array_t<double> influence_matrix(const DoubleArray& points, const DoubleArra
     require_per_segment(*end_weight, "end_weight");
     u.end_weight = {end_weight->data(), 1};
   }
-  s.n = static_cast<std::size_t>(n_seg);
   wk::InfluenceOptions opt;
   opt.core = core_parameters(core, vatistas_n);
   opt.threads = threads;

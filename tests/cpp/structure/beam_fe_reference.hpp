@@ -51,7 +51,7 @@ namespace rotorcraft::structure::fe_reference {
 using Properties = std::function<SectionAt(double r)>;
 
 // ---------------------------------------------------------------------------------------------
-// Gauss-Legendre rule on [-1, 1] by Newton iteration on P_n (independent of core/numerics).
+// Gauss-Legendre rule on [-1, 1] by Newton iteration on P_n (independent of base/gauss_legendre).
 struct Rule {
   std::vector<double> x, w;
 };

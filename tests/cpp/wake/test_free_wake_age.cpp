@@ -1,6 +1,13 @@
 // The seed's age-integration free-wake solver (free_wake_age.cpp): closed form without
 // vorticity, the near / far economy against full sums at every step, agreement with the
 // relaxation solver, and the core-growth ages from the intersection ages.
+//
+// Kernels: the near / far economy evaluates its few segments per element with the optimised
+// single-point kernel (wake_kernels::induced_velocity_at) since the base-layer refactor; it used
+// the scalar reference kernel before. Measured difference of the node positions between the
+// two (the 4-blade wake of rotor_wake at mu 0.15 and 0, forward_flight_gamma, 1 iteration and
+// converged; GCC 12 -O3 -march=native): max |dx| 5.6e-16 R for |x| <= 2.96 R, i.e. round-off;
+// the tolerances below are unaffected.
 #include <gtest/gtest.h>
 
 #include <cmath>
