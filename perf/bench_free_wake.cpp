@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/io/case_models.hpp"
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/solvers/trim.hpp"
 #include "core/wake/free_wake.hpp"

@@ -15,7 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/io/case_models.hpp"
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/solvers/trim.hpp"
 #include "core/structure/modes.hpp"
 #include "tests/cpp/support/cases.hpp"

@@ -34,7 +34,7 @@
 #include <vector>
 
 #include "core/io/case_models.hpp"
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/common/status.hpp"
 #include "core/io/case_input.hpp"
 #include "core/solvers/rotor_solution.hpp"

@@ -1,6 +1,6 @@
 #include "core/dynamics/dynamic_component.hpp"
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::dynamics {
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <string>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/inflow/inflow_model.hpp"
 
 namespace rotorcraft::inflow {

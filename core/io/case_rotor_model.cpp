@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/io/case_models.hpp"
-#include "core/numerics/gauss_legendre.hpp"
+#include "base/gauss_legendre.hpp"
 
 namespace rotorcraft::io {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <Eigen/LU>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 
 namespace rotorcraft::solvers {
 

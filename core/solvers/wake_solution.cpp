@@ -2,7 +2,7 @@
 // section 3.1: points at the airframe, the other rotor's hub, or anywhere in the flow).
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/solvers/rotor_solution.hpp"
 #include "core/wake/vortex_lattice.hpp"
 

@@ -63,6 +63,14 @@ wk::CoreParameters core_parameters(const std::string& core, double vatistas_n) {
 // Column k of a C-contiguous (n, 3) array.
 wk::StridedArray column(const DoubleArray& a, int k) { return {a.data() + k, 3}; }
 
+// The segments seg_start -> seg_end ((S, 3) each, checked) as zero-copy strided columns.
+wk::SegmentsView segment_geometry(const DoubleArray& seg_start, const DoubleArray& seg_end,
+                                  py::ssize_t n_seg) {
+  return wk::segments_geometry(column(seg_start, 0), column(seg_start, 1), column(seg_start, 2),
+                               column(seg_end, 0), column(seg_end, 1), column(seg_end, 2),
+                               static_cast<std::size_t>(n_seg));
+}
+
 // Core radius: a 0-d array (one radius, stride 0) or (S,).
 wk::StridedArray radius_view(const DoubleArray& rc, py::ssize_t n_seg) {
   if (rc.ndim() == 0 || (rc.ndim() == 1 && rc.shape(0) == 1 && n_seg != 1)) return {rc.data(), 0};
@@ -90,14 +98,7 @@ py::array_t<double> induced_velocity(const DoubleArray& points, const DoubleArra
                                      const DoubleArray& core_radius, const std::string& core,
                                      double vatistas_n, int threads, const std::string& precision) {
   const py::ssize_t n_seg = require_points_and_segments(points, seg_start, seg_end);
-  wk::SegmentSet s;
-  s.ax = column(seg_start, 0);
-  s.ay = column(seg_start, 1);
-  s.az = column(seg_start, 2);
-  s.bx = column(seg_end, 0);
-  s.by = column(seg_end, 1);
-  s.bz = column(seg_end, 2);
-  s.n = static_cast<std::size_t>(n_seg);
+  wk::SegmentsView s = segment_geometry(seg_start, seg_end, n_seg);
   if (gamma.ndim() == 1 && gamma.shape(0) == n_seg) {
     s.gamma_a = {gamma.data(), 1};
   } else if (gamma.ndim() == 2 && gamma.shape(0) == n_seg && gamma.shape(1) == 2) {
@@ -122,9 +123,10 @@ py::array_t<double> induced_velocity(const DoubleArray& points, const DoubleArra
   const py::ssize_t n = points.shape(0);
   py::array_t<double> out({n, py::ssize_t{3}});
   double* o = out.mutable_data();
-  wk::TargetPoints t{column(points, 0), column(points, 1), column(points, 2),
-                     static_cast<std::size_t>(n)};
-  wk::VelocityField v{o, o + 1, o + 2, 3, static_cast<std::size_t>(n)};
+  const wk::PointsView t{column(points, 0), column(points, 1), column(points, 2),
+                         static_cast<std::size_t>(n)};
+  // Rows of the C-contiguous (n, 3) result: stride 3, zero-copy.
+  const wk::VelocityView v{{o, 3}, {o + 1, 3}, {o + 2, 3}, static_cast<std::size_t>(n)};
   {
     py::gil_scoped_release release;
     wk::induced_velocity(t, s, v, opt);
@@ -151,36 +153,30 @@ py::array_t<double> influence_matrix(const DoubleArray& points, const DoubleArra
   };
   require_per_segment(start_index, "start_index");
   require_per_segment(end_index, "end_index");
-  wk::InfluenceSegments s;
-  s.ax = column(seg_start, 0);
-  s.ay = column(seg_start, 1);
-  s.az = column(seg_start, 2);
-  s.bx = column(seg_end, 0);
-  s.by = column(seg_end, 1);
-  s.bz = column(seg_end, 2);
+  wk::SegmentsView s = segment_geometry(seg_start, seg_end, n_seg);
+  wk::SegmentUnknowns u;
   s.core_radius = radius_view(core_radius, n_seg);
-  s.start_index = start_index.data();
-  s.end_index = end_index.data();
+  u.start_index = start_index.data();
+  u.end_index = end_index.data();
   if (start_weight) {
     require_per_segment(*start_weight, "start_weight");
-    s.start_weight = {start_weight->data(), 1};
+    u.start_weight = {start_weight->data(), 1};
   }
   if (end_weight) {
     require_per_segment(*end_weight, "end_weight");
-    s.end_weight = {end_weight->data(), 1};
+    u.end_weight = {end_weight->data(), 1};
   }
-  s.n = static_cast<std::size_t>(n_seg);
   wk::InfluenceOptions opt;
   opt.core = core_parameters(core, vatistas_n);
   opt.threads = threads;
   const py::ssize_t n = points.shape(0);
   py::array_t<double> out({n, py::ssize_t{3}, static_cast<py::ssize_t>(n_unknowns)});
-  wk::TargetPoints t{column(points, 0), column(points, 1), column(points, 2),
-                     static_cast<std::size_t>(n)};
+  const wk::PointsView t{column(points, 0), column(points, 1), column(points, 2),
+                         static_cast<std::size_t>(n)};
   double* c = out.mutable_data();
   {
     py::gil_scoped_release release;
-    wk::influence_matrix(t, s, static_cast<std::size_t>(n_unknowns), c, opt);
+    wk::influence_matrix(t, s, u, static_cast<std::size_t>(n_unknowns), c, opt);
   }
   return out;
 }

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/io/case_models.hpp"
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/rotor/elastic_blade.hpp"
 #include "core/rotor/rigid_blade.hpp"
 #include "core/rotor/rotor_model.hpp"

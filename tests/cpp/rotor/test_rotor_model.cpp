@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/io/case_models.hpp"
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/rotor/rotor_model.hpp"
 #include "tests/cpp/support/cases.hpp"
 

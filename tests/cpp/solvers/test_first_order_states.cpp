@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/dynamics/dynamic_component.hpp"
 #include "core/solvers/harmonic_balance.hpp"
 #include "core/solvers/time_marching.hpp"

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/common/parallel.hpp"
+#include "base/parallel.hpp"
 #include "core/io/case_models.hpp"
 #include "core/rotor/blade_component.hpp"
 #include "core/rotor/rigid_blade.hpp"

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "core/io/case_models.hpp"
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/solvers/trim.hpp"
 #include "tests/cpp/support/cases.hpp"
 
