@@ -1,10 +1,11 @@
 """Case files: loading, schema checks and conversion to the C++ case (``_core.Case``).
 
 A case is YAML (``.yaml``/``.yml``), JSON (``.json``) or the same structure as a Python dict
-(docs/case-format.md). The schema below names every key the loader accepts; it checks structure
-and types only. Defaults and value ranges live once, in C++ (``core/io/case_input.hpp`` and
-``case_validate.cpp``): the loader starts from a default-constructed ``_core.Case``, sets only
-the keys the case gives and then calls ``_core.validate``, so its errors surface at load time too.
+(docs/case-format.md). ``SCHEMA`` names every key the loader accepts; it checks structure and
+types only. Keys, defaults and value ranges are declared once, in C++ (each module's options
+struct and its ``visit_fields``; ``_core.schema()`` exports them and ``SCHEMA`` is built from
+it): the loader starts from a default-constructed ``_core.Case``, sets only the keys the case
+gives and then calls ``_core.validate``, so its errors surface at load time too.
 
 Every error is a :class:`CaseError` (a ``ValueError``) worded
 ``"<key.path>: got <value>; <what is allowed>"``, the same form as the C++ messages.
@@ -97,6 +98,10 @@ class Node:
         """What the key accepts, for type errors."""
         raise NotImplementedError
 
+    def described(self) -> str:
+        """What the key is, for "required" errors."""
+        return self.doc or self.expected()
+
     def convert(self, value: Any, path: str, ctx: _Context) -> Any:
         """Checks `value` and returns what the C++ field receives."""
         raise NotImplementedError
@@ -132,10 +137,15 @@ def _number(value: Any, path: str, node: Node) -> float:
 
 @dataclass(frozen=True)
 class Number(Node):
-    """A finite real number (int or float)."""
+    """A finite real number (int or float). `range` is the declared range in words."""
+
+    range: str = ""
 
     def expected(self) -> str:
         return "a number" + (" or null" if self.nullable else "")
+
+    def described(self) -> str:
+        return f"{self.doc} ({self.range})" if self.range and self.doc else super().described()
 
     def convert(self, value: Any, path: str, ctx: _Context) -> float:
         return _number(value, path, self)
@@ -225,6 +235,9 @@ class Table(Node):
     def expected(self) -> str:
         return "a number or a table {r_over_R: [numbers], value: [numbers]}"
 
+    def described(self) -> str:
+        return f"{self.doc}, a number or a table" if self.doc else super().described()
+
     def convert(self, value: Any, path: str, ctx: _Context) -> Any:
         if _is_number(value):
             return _core.RadialTable.constant(_number(value, path, self))
@@ -290,6 +303,9 @@ class Section(Node):
     def expected(self) -> str:
         return "a mapping with keys " + ", ".join(self.fields)
 
+    def described(self) -> str:
+        return f"{self.doc} (a mapping)" if self.doc else super().described()
+
     def check_mapping(self, value: Any, path: str) -> Mapping[str, Any]:
         """Type, unknown keys, not-yet-available keys, required keys and one-of groups."""
         if not isinstance(value, Mapping):
@@ -317,7 +333,7 @@ class Section(Node):
                 )
         for key, node in self.fields.items():
             if node.required and value.get(key) is None:
-                what = node.doc or node.expected()
+                what = node.described()
                 raise _error(_join(path, key), None, f"required: {what}", shown="nothing (missing)")
         return value
 
@@ -475,318 +491,74 @@ def _check_keys(value: Mapping[str, Any], allowed: Iterable[str], path: str) -> 
             )
 
 
-# The schema: every key of docs/case-format.md --------------------------------------------------
+# The schema, built from the C++ declarations ---------------------------------------------------
+# Every key, its kind, unit, nullable / required flags, doc, enum and key groups are declared once
+# in C++ (each module's visit_fields, core/common/options.hpp) and exported by _core.schema().
 
-# inflow.wake (io::Wake): read with inflow.model = prescribed_wake, ignored by the other models
-# (like inflow.linear). Ranges, and K1/K2 or f1/f2 for two_stage, are checked in C++.
-_WAKE = Section(
-    attr="wake",
-    fields={
-        "geometry": Choice(enum="WakeGeometry", doc="prescribed wake geometry"),
-        "turns": Integer(doc="revolutions of detailed wake behind each blade"),
-        "far_wake": Choice(enum="FarWake", doc="far-wake model past the detailed turns"),
-        "far_turns": Integer(doc="further revolutions of far wake"),
-        "core_radius_over_R": Number(doc="tip vortex core radius / R"),
-        "inboard_core_over_R": Number(doc="core radius / R of the inboard and shed lines"),
-        "inboard_strips": Integer(doc="lines representing the linear inboard sheet"),
-        "near_wake_deg": Number(unit="deg", doc="extent of the reference blade's near wake"),
-        "near_core_over_R": Number(doc="core radius / R of the near-wake trailed lines"),
-        "f_nw": Number(doc="near-wake tip line: fraction of the outermost circulation"),
-        "rollup_deg": Number(unit="deg", doc="end of the rolling-up wake phi_ru (0: none)"),
-        "r_ru": Number(doc="r/R of the maximum circulation at the start of rollup"),
-        "f_ru": Number(doc="tip-vortex fraction of Gamma_max at the start of rollup"),
-        "K1": Number(nullable=True, doc="two_stage: axial convection before the first passage"),
-        "K2": Number(nullable=True, doc="two_stage: axial convection after it"),
-        "f1": Number(nullable=True, doc="two_stage: K1 / lambda_i (instead of K1)"),
-        "f2": Number(nullable=True, doc="two_stage: K2 / lambda_i (instead of K2)"),
-        "K3": Number(doc="two_stage: contraction rate"),
-        "K4": Number(doc="two_stage: contracted radius ratio"),
-        "sheet_K1": Number(nullable=True, doc="two_stage: inboard-sheet K1 (default: the tip's)"),
-        "sheet_K2": Number(nullable=True, doc="two_stage: inboard-sheet K2 (default: the tip's)"),
-        "sheet_f1": Number(nullable=True, doc="two_stage: inboard-sheet K1 / lambda_i"),
-        "sheet_f2": Number(nullable=True, doc="two_stage: inboard-sheet K2 / lambda_i"),
-        "sheet_K3": Number(nullable=True, doc="two_stage: inboard-sheet contraction rate"),
-        "sheet_K4": Number(nullable=True, doc="two_stage: inboard-sheet contracted ratio"),
-        "circulation_lag": Number(doc="fraction f of the circulation step taken"),
-        "max_iterations": Integer(doc="circulation iterations per solution"),
-        "geometry_iterations": Integer(doc="wake geometry updates per solution"),
-        "solver": Choice(enum="FreeWakeSolver", doc="free_wake: tip-vortex geometry solver"),
-        "free_iterations": Integer(doc="free_wake: relaxation sweeps or age-integration "
-                                       "iterations per geometry update"),
-        "core_growth_deg": Number(nullable=True, unit="deg",
-                                  doc="age after which tip-vortex segments have the grown core"),
-        "grown_core_over_R": Number(doc="grown tip-vortex core radius / R"),
-        "core_growth_increment_deg": Number(
-            unit="deg", doc="free_wake: core growth starts this age after the first intersection"),
-        "core_growth_rate": Number(doc="free_wake: V_b, propagation of the core growth up the "
-                                       "vortex (age per unit time)"),
-        "free_relaxation": Number(nullable=True,
-                                  doc="free_wake: relaxation factor omega (default 0.5 for "
-                                      "relaxation, 1 for age_integration)"),
-        "free_tolerance": Number(doc="free_wake: rms node change / R per sweep"),
-        "free_turns": Integer(doc="age_integration: revolutions of distorted wake (0: auto)"),
-        "near_radius_over_R": Number(doc="age_integration: near-element radius / R"),
-        "boundary_update_deg": Number(unit="deg", doc="age_integration: boundary updating "
-                                                      "interval, front and rear"),
-        "side_update_deg": Number(unit="deg", doc="age_integration: boundary updating interval "
-                                                  "on the sides"),
-        "general_update_deg": Number(unit="deg", doc="age_integration: general updating "
-                                                     "interval"),
-        "tip_vortex_radius": Number(nullable=True,
-                                    doc="release radius / R of the tip vortex (default: B)"),
-        "freeze_geometry": Boolean(doc="free_wake: compute the free geometry once, at the "
-                                       "prescribed-wake trim, and hold it"),
-        "lifting_surface": Boolean(doc="lifting-surface correction of close blade-vortex "
-                                       "encounters"),
-        "lifting_surface_cutoff_chords": Number(doc="encounters within this many local chords "
-                                                    "are corrected"),
-        "azimuth_step_deg": Number(
-            nullable=True, unit="deg",
-            doc="wake azimuth step; must equal 360 / solution.azimuth_steps (the wake uses it)",
-        ),
-    },
-)
 
-SCHEMA = Section(
-    fields={
-        "name": String(doc="case name, used in output"),
-        "environment": Section(
-            attr="environment",
-            fields={
-                "density": Number(unit="kg/m^3", doc="air density"),
-                "speed_of_sound": Number(unit="m/s", doc="speed of sound"),
-                "gravity": Number(unit="m/s^2", doc="gravitational acceleration"),
-            },
-        ),
-        "rotor": Section(
-            attr="rotor",
-            required=True,
-            doc="the rotor (a mapping)",
-            fields={
-                "name": String(doc="rotor name"),
-                "blades": Integer(doc="number of blades"),
-                "radius": Number(unit="m", required=True, doc="rotor radius in m (a number > 0)"),
-                "rotation": Choice(enum="Rotation", doc="direction of rotation seen from above"),
-                "tip_speed": Number(unit="m/s", doc="tip speed Omega R"),
-                "rpm": Number(unit="rev/min", doc="rotor speed"),
-                "omega": Number(unit="rad/s", doc="rotor speed"),
-                "hub": Section(
-                    attr="hub",
-                    fields={
-                        "type": Choice(enum="HubType", doc="hub type"),
-                        "flap_hinge_over_R": Number(doc="flap hinge offset / R"),
-                        "lag_hinge_over_R": Number(doc="lag hinge offset / R"),
-                        "flap_spring": Number(unit="N m/rad", doc="flap hinge spring"),
-                        "lag_spring": Number(unit="N m/rad", doc="lag hinge spring"),
-                        "lag_damper": Number(unit="N m s/rad", doc="linear lag damper"),
-                        "precone_deg": Number(unit="deg", doc="precone"),
-                        "delta3_deg": Number(unit="deg", doc="pitch-flap coupling angle"),
-                        "lag": Boolean(doc="include the rigid lag degree of freedom"),
-                        "flap_frequency_per_rev": Number(
-                            unit="per rev",
-                            nullable=True,
-                            doc="rotating flap frequency (instead of a spring)",
-                        ),
-                        "lag_frequency_per_rev": Number(
-                            unit="per rev",
-                            nullable=True,
-                            doc="rotating lag frequency (instead of a spring)",
-                        ),
-                        "pitch_bearing_over_R": Number(
-                            nullable=True, doc="pitch bearing offset / R (default: flap hinge)"),
-                        "control_stiffness": Number(
-                            unit="N m/rad", nullable=True,
-                            doc="control-system torsional stiffness (default: rigid)"),
-                        "torque_offset_over_R": Number(
-                            doc="elastic blade: torque offset / R (axis ahead, toward rotation)"),
-                        "undersling_over_R": Number(
-                            doc="elastic blade: gimbal / teeter undersling / R (blades below)"),
-                        "droop_deg": Number(unit="deg",
-                                            doc="elastic blade: droop outboard of the pitch bearing"),
-                        "sweep_deg": Number(unit="deg",
-                                            doc="elastic blade: sweep (aft) outboard of the pitch "
-                                                "bearing"),
-                        "control_damping": Number(
-                            unit="N m s/rad",
-                            doc="control-system damping (with control_stiffness)"),
-                        "lag_damper_limit": Number(
-                            unit="N m", nullable=True,
-                            doc="lag damper moment limit (relief; default: linear)"),
-                    },
-                ),
-                "blade": Section(
-                    attr="blade",
-                    required=True,
-                    doc="the blade (a mapping)",
-                    fields={
-                        "root_cutout_over_R": Number(doc="root cut-out / R"),
-                        "section_model": Choice(
-                            enum="SectionModel", doc="section aerodynamics: tables or linear"
-                        ),
-                        "linear_lift_slope": Number(
-                            unit="1/rad", doc="lift slope a of the linear model"
-                        ),
-                        "linear_drag": Number(doc="drag coefficient c_d0 of the linear model"),
-                        "chord": Table(
-                            unit="m", required=True, doc="blade chord in m, a number or a table"
-                        ),
-                        "twist_deg": Table(
-                            unit="deg",
-                            linear_flag="twist_is_linear",
-                            doc="twist: a number (linear, root to tip) or a table",
-                        ),
-                        "airfoils": Airfoils(
-                            doc="airfoil stations, a list of {r_over_R, "
-                            "table} (table: a built-in name or a C81 file)",
-                            station=Section(
-                                fields={
-                                    "r_over_R": Number(required=True, doc="station r/R"),
-                                    "table": String(
-                                        required=True, doc="built-in name or C81 file path"
-                                    ),
-                                }
-                            ),
-                        ),
-                        "tip_loss": Number(doc="tip-loss factor B"),
-                        "lock_number": Number(nullable=True, doc="blade Lock number"),
-                        "mass_per_length": Table(
-                            unit="kg/m", nullable=True, doc="blade mass per length"
-                        ),
-                        "lock_lift_slope": Number(
-                            unit="1/rad", doc="lift slope a in the Lock number"
-                        ),
-                        "zero_lift_pitch_deg": Table(unit="deg", doc="zero-lift pitch angle"),
-                        "x_A_over_chord": Table(
-                            doc="aerodynamic centre aft of the elastic axis / chord"
-                        ),
-                        "tip_relief": Table(doc="tip-relief factor f_M"),
-                        "yawed_flow": Boolean(doc="swept-wing (yawed flow) correction"),
-                        "radial_drag": Boolean(doc="radial drag force F_r = (u_R / U) D"),
-                        "structure": Section(
-                            attr="structure",
-                            doc="structural section table of the elastic blade (rc.modes)",
-                            fields={
-                                "r_over_R": NumberList(required=True,
-                                                       doc="stations r/R (repeat one for a step)"),
-                                "mass_per_length": NumberList(required=True, unit="kg/m",
-                                                              doc="mass per length"),
-                                "EI_flap": NumberList(required=True, unit="N m^2",
-                                                      doc="flapwise bending stiffness"),
-                                "EI_lag": NumberList(required=True, unit="N m^2",
-                                                     doc="chordwise bending stiffness"),
-                                "GJ": NumberList(required=True, unit="N m^2",
-                                                 doc="torsion stiffness"),
-                                "polar_inertia": NumberList(
-                                    unit="kg m", doc="polar mass moment of inertia per length"),
-                                "cg_offset": NumberList(unit="m",
-                                                        doc="centre of gravity aft of the "
-                                                            "elastic axis"),
-                                "tension_offset": NumberList(unit="m",
-                                                             doc="tension centre aft of the "
-                                                                 "elastic axis"),
-                                "structural_damping": Number(doc="structural loss factor g"),
-                            },
-                        ),
-                        "modes": Section(
-                            attr="modes",
-                            doc="modes of the elastic blade",
-                            fields={
-                                "bending": Integer(doc="coupled flap-lag bending modes kept"),
-                                "torsion": Integer(doc="torsion modes kept"),
-                                "basis_functions": Integer(
-                                    doc="modified-Galerkin functions per direction"),
-                                "collective_deg": Number(
-                                    nullable=True, unit="deg",
-                                    doc="collective of the modes (default: controls)"),
-                                "pitch_coupling": NumberList(
-                                    doc="kinematic pitch-bending couplings K_Pi, one per "
-                                        "bending mode"),
-                                "gravity": Boolean(doc="the blades' weight in the elastic "
-                                                       "blade's equations and loads"),
-                                "follow_trim": Boolean(doc="recompute the modes at the trimmed "
-                                                           "collective and trim again"),
-                            },
-                        ),
-                    },
-                    groups=(OneOf(("lock_number", "mass_per_length"), required=True),),
-                ),
-            },
-            groups=(OneOf(("tip_speed", "rpm", "omega"), required=True),),
-        ),
-        "rotors": Unavailable(
-            message="aircraft cases with several rotors ('rotors') are not "
-            "available yet; give one rotor under 'rotor'"
-        ),
-        "operating": Section(
-            attr="operating",
-            fields={
-                "advance_ratio": Number(doc="V / (Omega R), V the horizontal wind"),
-                "speed": Number(unit="m/s", nullable=True, doc="horizontal wind speed"),
-                "shaft_angle_deg": Number(unit="deg", doc="shaft angle, positive aft"),
-                "climb_ratio": Number(doc="V_climb / (Omega R)"),
-                "climb_speed": Number(unit="m/s", nullable=True, doc="climb speed"),
-                "height_over_R": Number(nullable=True, doc="hub height above ground / R"),
-                "pitch_rate_deg_s": Number(unit="deg/s",
-                                           doc="steady shaft pitch rate, nose-up positive"),
-                "roll_rate_deg_s": Number(unit="deg/s",
-                                          doc="steady shaft roll rate, right side down positive"),
-            },
-            groups=(OneOf(("advance_ratio", "speed")), OneOf(("climb_ratio", "climb_speed"))),
-        ),
-        "inflow": Section(
-            attr="inflow",
-            fields={
-                "model": Choice(enum="InflowModel", doc="inflow model"),
-                "kappa_hover": Number(doc="induced power factor in hover"),
-                "kappa_forward": Number(doc="induced power factor in forward flight"),
-                "linear": Section(
-                    fields={
-                        "f_x": Number(doc="longitudinal gradient factor"),
-                        "f_y": Number(doc="lateral gradient factor"),
-                        "f_m": Number(doc="moment factor"),
-                    }
-                ),
-                "thrust_lag": Number(nullable=True, doc="thrust relaxation factor"),
-                "max_iterations": Integer(doc="inflow iterations per solution"),
-                "wake": _WAKE,
-            },
-        ),
-        "solution": Section(
-            attr="solution",
-            fields={
-                "azimuth_steps": Integer(doc="azimuth steps J per revolution"),
-                "harmonics": Integer(nullable=True, doc="motion harmonics L (null or -1: J / 3)"),
-                "tolerance": Number(doc="convergence tolerance"),
-                "max_revolutions": Integer(doc="revolutions per inflow iteration"),
-                "radial_points": Integer(doc="Gauss points on the lifting span"),
-                "tip_points": Integer(doc="Gauss points outboard of B"),
-            },
-        ),
-        "trim": Section(
-            attr="trim",
-            fields={
-                "type": Choice(enum="TrimType", future=("free_flight",), doc="trim type"),
-                "targets": Targets(doc="trim targets"),
-                "variables": Variables(doc="trim variables"),
-                "relaxation": Number(doc="Newton-Raphson step factor"),
-                "tolerance": Number(doc="trim tolerance"),
-                "max_iterations": Integer(doc="trim iterations"),
-                "jacobian_step_deg": Number(unit="deg", doc="finite-difference control step"),
-                "max_step_deg": Number(unit="deg", doc="largest control change per Newton step"),
-                "jacobian_update_every": Integer(doc="Jacobian update interval (0: only at start)"),
-            },
-        ),
-        "controls": Section(
-            attr="controls",
-            fields={
-                "collective_deg": Number(unit="deg", doc="collective pitch theta_0"),
-                "cyclic_cos_deg": Number(unit="deg", doc="lateral cyclic theta_1c"),
-                "cyclic_sin_deg": Number(unit="deg", doc="longitudinal cyclic theta_1s"),
-            },
-        ),
+def _range_text(entry: Mapping[str, Any]) -> str:
+    """'a number > 0', '0 <= value < 0.5', ... for a declared range ('' when unbounded)."""
+    lo, hi = entry.get("min"), entry.get("max")
+    if lo is not None and hi is not None:
+        return (
+            f"{_num(lo)} {'<' if entry['min_open'] else '<='} value "
+            f"{'<' if entry['max_open'] else '<='} {_num(hi)}"
+        )
+    if lo is not None:
+        return f"a number {'>' if entry['min_open'] else '>='} {_num(lo)}"
+    if hi is not None:
+        return f"a number {'<' if entry['max_open'] else '<='} {_num(hi)}"
+    return ""
+
+
+def _num(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() else repr(float(x))
+
+
+def _node(entry: Mapping[str, Any]) -> Node:
+    """The schema node of one declared key."""
+    kind = entry["kind"]
+    common: dict[str, Any] = {
+        "doc": entry["doc"],
+        "unit": entry["unit"],
+        "attr": entry["attr"],
+        "nullable": entry["nullable"],
+        "required": entry["required"],
     }
-)
+    if kind == "number":
+        return Number(**common, range=_range_text(entry))
+    if kind == "section":
+        return _section(entry, common)
+    simple = {
+        "integer": Integer,
+        "boolean": Boolean,
+        "string": String,
+        "number_list": NumberList,
+        "trim_targets": Targets,
+        "trim_variables": Variables,
+    }
+    if kind in simple:
+        return simple[kind](**common)
+    if kind == "choice":
+        return Choice(**common, enum=entry["enum"], future=tuple(entry["future"]))
+    if kind == "table":
+        return Table(**common, linear_flag=entry.get("linear_flag"))
+    if kind == "airfoils":
+        return Airfoils(**common, station=_section(entry, {}))
+    if kind == "unavailable":
+        return Unavailable(**common, message=entry["message"])
+    raise TypeError(f"_core.schema(): unknown kind {kind!r} of {entry['key']!r}")
 
+
+def _section(entry: Mapping[str, Any], common: Mapping[str, Any]) -> Section:
+    return Section(
+        **common,
+        fields={f["key"]: _node(f) for f in entry["fields"]},
+        groups=tuple(OneOf(tuple(g["keys"]), g["required"]) for g in entry["groups"]),
+    )
+
+
+SCHEMA = _section(_core.schema(), {})
 
 # Reading files ---------------------------------------------------------------------------------
 
