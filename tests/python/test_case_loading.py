@@ -84,9 +84,9 @@ def test_minimal_case_loads_and_takes_cpp_defaults():
     core = case.to_core()
     assert isinstance(core, _core.Case)
     # Defaults come from C++ (case_input.hpp), not from Python.
-    assert core.solution.azimuth_steps == _core.Solution().azimuth_steps
-    assert core.solution.harmonics == _core.Solution().harmonics
-    assert core.solution.tolerance == _core.Solution().tolerance
+    assert core.solution.azimuth_steps == _core.SolutionOptions().azimuth_steps
+    assert core.solution.harmonics == _core.SolutionOptions().harmonics
+    assert core.solution.tolerance == _core.SolutionOptions().tolerance
     assert core.environment.density == _core.Environment().density
     assert core.rotor.blades == _core.Rotor().blades
     assert core.rotor.blade.tip_loss == _core.Blade().tip_loss

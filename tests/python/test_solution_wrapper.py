@@ -218,7 +218,7 @@ def test_trim_default_case():
         assert s["CT_over_sigma"] == pytest.approx(0.08, abs=1e-4)
         assert s["beta1c_deg"] == pytest.approx(0.0, abs=1e-3)
     nr, nj = len(sol.inflow.r), len(sol.inflow.psi)
-    assert nj == _core.Solution().azimuth_steps
+    assert nj == _core.SolutionOptions().azimuth_steps
     for name in ("alpha_deg", "mach", "cl", "cd", "cm", "lift", "fz", "u_T", "u_P", "u_R"):
         assert getattr(sol.sections, name).shape == (nr, nj)
     assert sol.inflow.total.shape == (nr, nj)
