@@ -253,7 +253,11 @@ void visit_fields(BladeOptions& o, V& v) {
   v.section("structure", o.structure,
             {.contract = true, .doc = "structural section table of the elastic blade (rc.modes)",
              .note = "given: the solution and trim use the elastic blade in its `modes.bending` "
-                     "rotating flap-lag bending modes and `modes.torsion` torsion modes"});
+                     "rotating flap-lag bending modes and `modes.torsion` torsion modes (computed "
+                     "once at the case's rotor speed and `controls.collective_deg`; precone cones "
+                     "the blade from the centre of rotation), and `rc.modes` / `rc.fan_plot` give "
+                     "the modes; `lock_number` or `mass_per_length` still set the rigid-blade "
+                     "normalisation (e.g. the inflow lag)"});
   v.section("modes", o.modes, {.contract = true, .doc = "modes of the elastic blade"});
 }
 
