@@ -114,7 +114,7 @@ def _allowed(entry: Mapping[str, Any]) -> str:
 def _meaning(entry: Mapping[str, Any], path: str) -> str:
     text = entry["doc"]
     if entry["note"]:
-        text = f"{text}: {entry['note']}" if text else entry["note"]
+        text = f"{text}; {entry['note']}" if text else entry["note"]
     if entry["kind"] == "section" and entry["attr"] is not None:
         text += f" (`{path}`, below)"
     return text
@@ -130,13 +130,13 @@ def _rows(section: Mapping[str, Any], path: str, prefix: str = "") -> list[str]:
         sub = f"{path}.{key}" if path else key
         kind = _KINDS[entry["kind"]] + (", nullable" if entry["nullable"] else "")
         contract = " **contract**" if entry["contract"] else ""
+        allowed, meaning = _allowed(entry), _meaning(entry, sub)
         cells = [
             f"`{key}`{contract}",
             kind,
             entry["unit"],
             _default(entry),
-            _allowed(entry),
-            _meaning(entry, sub),
+            f"{allowed}: {meaning}" if allowed and meaning else allowed or meaning,
         ]
         rows.append("| " + " | ".join(_cell(c) for c in cells) + " |")
     return rows
@@ -155,8 +155,8 @@ def _find(schema: Mapping[str, Any], path: str) -> Mapping[str, Any]:
 def table(schema: Mapping[str, Any], path: str) -> str:
     """The markdown table of one section's keys."""
     header = [
-        "| key | type | unit | default | allowed | meaning |",
-        "|---|---|---|---|---|---|",
+        "| key | type | unit | default | allowed: meaning |",
+        "|---|---|---|---|---|",
     ]
     return "\n".join(header + _rows(_find(schema, path), path))
 
