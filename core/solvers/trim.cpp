@@ -228,7 +228,7 @@ RotorSolution solve_rotor(const io::Case& c, bool trim, const Monitor& monitor) 
                             to_string(s.trim.status) + " in " +
                             std::to_string(s.trim.iterations) + " iterations");
   for (int pass = 0; pass < 3 && s.trim.status == SolverStatus::converged; ++pass) {
-    if (std::abs(s.collective - at) < 0.1 * deg) break;
+    if (std::abs(s.collective - at) < modes.follow_trim_tolerance_deg * deg) break;
     io::Case again = c;
     at = s.collective;
     again.rotor.blade.modes.collective_deg = at / deg;

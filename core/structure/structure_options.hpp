@@ -33,8 +33,9 @@ struct ModesOptions {
   std::vector<double> pitch_coupling;
   bool gravity = true;              // the blades' weight in the equations and loads
   // Recompute the modes at the trimmed collective and trim again (until it moves by less than
-  // 0.1 deg, at most 3 times): the stiffness dyadic turns with the pitch.
+  // follow_trim_tolerance_deg, at most 3 times): the stiffness dyadic turns with the pitch.
   bool follow_trim = false;
+  double follow_trim_tolerance_deg = 0.1;
 };
 
 template <class V>
@@ -95,8 +96,14 @@ void visit_fields(ModesOptions& o, V& v) {
                      "never include it"});
   v.boolean("follow_trim", o.follow_trim,
             {.doc = "recompute the modes at the trimmed collective and trim again",
-             .note = "until the collective moves by less than 0.1 deg, at most 3 times "
-                     "(`trim_info.stages` lists the passes): the modes turn with the pitch"});
+             .note = "until the collective moves by less than `follow_trim_tolerance_deg`, at "
+                     "most 3 times (`trim_info.stages` lists the passes): the modes turn with the "
+                     "pitch"});
+  v.number("follow_trim_tolerance_deg", o.follow_trim_tolerance_deg,
+           {.unit = "deg", .min = 0, .max = 10, .min_open = true,
+            .doc = "follow_trim: collective change below which the modes are not recomputed",
+            .note = "a looser tolerance saves mode computations and trims when the loads are "
+                    "not sensitive to the pitch of the modes"});
 }
 
 }  // namespace rotorcraft::structure

@@ -280,3 +280,20 @@ def test_modes_follow_the_trimmed_collective():
                                f.blade_loads.oscillatory("flap_moment"), rtol=1e-3)
     assert (f.blade_loads.oscillatory("flap_moment")[0] >
             1.3 * plain.blade_loads.oscillatory("flap_moment")[0])
+
+
+def test_follow_trim_tolerance_ends_the_passes():
+    # rotor.blade.modes.follow_trim_tolerance_deg (default 0.1 deg): the modes are not computed
+    # again once the trimmed collective is within it of theirs. The first trim moves the
+    # collective from 8 deg to about 12.7 deg (the test above), so with 10 deg it is the result.
+    assert rc._core.ModesInput().follow_trim_tolerance_deg == 0.1
+    c = hingeless()
+    c["trim"] = {"type": "wind_tunnel", "targets": {"CT_over_sigma": 0.08, "beta1c_deg": 0.0},
+                 "variables": ["collective", "cyclic_sin"]}
+    c["rotor"]["blade"]["modes"].update(follow_trim=True, follow_trim_tolerance_deg=10.0)
+    f = rc.trim(c)
+    assert f.converged and len(f.core.trim.stages) == 1
+    assert f.summary()["collective_deg"] > 8.0 + 1.0  # it did move, by less than 10 deg
+    with pytest.raises(rc.CaseError, match=r"^rotor\.blade\.modes\.follow_trim_tolerance_deg: "
+                                           r"got 0; expected 0 < value <= 10"):
+        rc.load_case(c, {"rotor.blade.modes.follow_trim_tolerance_deg": 0.0})
