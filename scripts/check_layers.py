@@ -32,28 +32,17 @@ LAYERS: list[tuple[str, ...]] = [
     ("airfoil",),
     ("aero",),
     ("dynamics",),
-    ("inflow",),
-    ("wake",),
     ("structure",),
+    ("wake",),
     ("rotor",),
+    ("inflow",),  # inflow models use the rotor model and the wake (core/inflow/inflow_model.hpp)
     ("solvers",),
     ("io",),
 ]
 
-# Current upward includes that other engineers' branches remove: (file, include) -> why it is
-# still here. Empty this list as they merge; the check reports entries that no longer occur.
-KNOWN: dict[tuple[str, str], str] = {
-    ("core/rotor/rotor_model.hpp", "core/io/case_input.hpp"):
-        "rotor model built from the case struct; moving to core/io (translation boundary)",
-    ("core/rotor/blade_component.hpp", "core/solvers/dynamic_component.hpp"):
-        "the dynamic-component interface lives in solvers; moving below rotor",
-    ("core/structure/case_modes.hpp", "core/io/case_input.hpp"):
-        "modes from the case struct; the translation moves to core/io",
-    ("core/solvers/trim.hpp", "core/io/case_input.hpp"):
-        "solvers take the case struct; the translation moves to core/io",
-    ("core/solvers/rotor_solver.hpp", "core/io/case_input.hpp"):
-        "solvers take the case struct; the translation moves to core/io",
-}
+# Upward includes tolerated for a while, (file, include) -> why it is still here: none since the
+# architecture change (the translation boundary is core/io). Keep it empty.
+KNOWN: dict[tuple[str, str], str] = {}
 
 SOURCE_SUFFIXES = {".hpp", ".cpp", ".h", ".cc", ".ipp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')

@@ -25,7 +25,7 @@ class FreeWakeInflow final : public VortexWakeInflow {
                        const Monitor& monitor, SolveInfo& info) const override {
     const auto& w = settings_.wake;
     // Held during the trim's Jacobian increments; frozen once computed if the case asks.
-    if (state.hold_geometry || (w.freeze_geometry && state.wake->options->tip_nodes)) {
+    if (state.hold_geometry || (w.options.freeze_geometry && state.wake->options->tip_nodes)) {
       info.status = SolverStatus::converged;
       return true;
     }
@@ -33,7 +33,7 @@ class FreeWakeInflow final : public VortexWakeInflow {
     start.flap = rotor.flap_angles();  // the blade tip where the vortex leaves, this solution's
     const int J = start.azimuth_steps;
     const std::vector<double> far(state.gamma_used.data(), state.gamma_used.data() + J);
-    const bool age = w.solver == io::FreeWakeSolver::age_integration;
+    const bool age = w.options.solver == wake::FreeWakeSolver::age_integration;
     const wake::FreeWakeResult fr =
         age ? wake::integrate_tip_vortex_age(start, far, w.age_integration, monitor)
             : wake::relax_tip_vortex(start, far, w.relaxation, monitor);

@@ -45,20 +45,20 @@ wake::PrescribedConstants VortexWakeInflow::tip_constants(const rotor::RotorMode
                                                           double lambda_i) const {
   const auto& w = settings_.wake;
   wake::PrescribedConstants k;
-  switch (w.geometry) {
-    case io::WakeGeometry::rigid:
+  switch (w.options.geometry) {
+    case wake::WakeGeometry::rigid:
       k = wake::rigid(lambda_i);
       break;
-    case io::WakeGeometry::two_stage:
-      k.K1 = !std::isnan(w.K1) ? w.K1 : w.f1 * lambda_i;
-      k.K2 = !std::isnan(w.K2) ? w.K2 : w.f2 * lambda_i;
-      k.K3 = w.K3;
-      k.K4 = w.K4;
+    case wake::WakeGeometry::two_stage:
+      k.K1 = !std::isnan(w.options.K1) ? w.options.K1 : w.options.f1 * lambda_i;
+      k.K2 = !std::isnan(w.options.K2) ? w.options.K2 : w.options.f2 * lambda_i;
+      k.K3 = w.options.K3;
+      k.K4 = w.options.K4;
       break;
-    case io::WakeGeometry::landgrebe:
+    case wake::WakeGeometry::landgrebe:
       k = wake::landgrebe_tip(std::max(CT, 1e-6), m.sigma, w.twist_deg);
       break;
-    case io::WakeGeometry::kocurek_tangler:
+    case wake::WakeGeometry::kocurek_tangler:
       k = wake::kocurek_tangler_tip(std::max(CT, 1e-6), m.blades, w.twist_deg);
       // Below the formula's threshold thrust C_T0 (twisted blades at light loading) K2 has no
       // value; the far wake then convects with the mean inflow, as the rigid wake does.
@@ -72,13 +72,13 @@ wake::PrescribedConstants VortexWakeInflow::sheet_constants(const wake::Prescrib
                                                             double lambda_i) const {
   const auto& w = settings_.wake;
   wake::PrescribedConstants k = tip;
-  if (w.geometry != io::WakeGeometry::two_stage) return k;
-  if (!std::isnan(w.sheet_K1)) k.K1 = w.sheet_K1;
-  if (!std::isnan(w.sheet_f1)) k.K1 = w.sheet_f1 * lambda_i;
-  if (!std::isnan(w.sheet_K2)) k.K2 = w.sheet_K2;
-  if (!std::isnan(w.sheet_f2)) k.K2 = w.sheet_f2 * lambda_i;
-  if (!std::isnan(w.sheet_K3)) k.K3 = w.sheet_K3;
-  if (!std::isnan(w.sheet_K4)) k.K4 = w.sheet_K4;
+  if (w.options.geometry != wake::WakeGeometry::two_stage) return k;
+  if (!std::isnan(w.options.sheet_K1)) k.K1 = w.options.sheet_K1;
+  if (!std::isnan(w.options.sheet_f1)) k.K1 = w.options.sheet_f1 * lambda_i;
+  if (!std::isnan(w.options.sheet_K2)) k.K2 = w.options.sheet_K2;
+  if (!std::isnan(w.options.sheet_f2)) k.K2 = w.options.sheet_f2 * lambda_i;
+  if (!std::isnan(w.options.sheet_K3)) k.K3 = w.options.sheet_K3;
+  if (!std::isnan(w.options.sheet_K4)) k.K4 = w.options.sheet_K4;
   return k;
 }
 
@@ -89,8 +89,8 @@ double VortexWakeInflow::far_helix_turns(const wake::PrescribedConstants& k,
   // more than inflow.wake.far_turns.
   const auto& w = settings_.wake;
   const double per_turn = 2.0 * pi * std::hypot(std::hypot(f.mu_x, f.mu_y), k.K2 + f.mu_z);
-  const double needed = std::ceil(10.0 / std::max(per_turn, 1e-6)) - w.turns;
-  return std::clamp(needed, 0.0, static_cast<double>(w.far_turns));
+  const double needed = std::ceil(10.0 / std::max(per_turn, 1e-6)) - w.options.turns;
+  return std::clamp(needed, 0.0, static_cast<double>(w.options.far_turns));
 }
 
 std::shared_ptr<const WakeInfluence> VortexWakeInflow::build_wake(
@@ -102,47 +102,47 @@ std::shared_ptr<const WakeInfluence> VortexWakeInflow::build_wake(
   wake::LatticeOptions o;
   o.blades = m.blades;
   o.azimuth_steps = rotor.azimuth_steps();
-  o.turns = w.turns;
-  o.far_turns = w.far_turns;
+  o.turns = w.options.turns;
+  o.far_turns = w.options.far_turns;
   // The rolled-up tip vortex leaves at B R (seed Part II section 4: "a tip loss factor of
   // B = 0.985 was used, based on the measured position of the rolled up tip vortex at the
   // blade trailing edge"), or where inflow.wake.tip_vortex_radius puts it.
   o.tip_radius = w.tip_radius;
-  wake::inboard_sheet(o, m.root_cutout, w.inboard_strips);
+  wake::inboard_sheet(o, m.root_cutout, w.options.inboard_strips);
   // Near wake: strips between the circulation points (the lifting Gauss points), trailed lines
   // midway between them, from the root cut-out to B (seed section 4).
   o.near_steps = w.near_steps;
-  o.near_core = w.near_core;
+  o.near_core = w.options.near_core_over_R;
   o.near_edges = {m.root_cutout};
   const int M = lifting_points(m);
   for (int i = 0; i + 1 < M; ++i) o.near_edges.push_back(0.5 * (m.points[i].r + m.points[i + 1].r));
   o.near_edges.push_back(m.tip_loss);
   o.near_outer_point = m.points[M - 1].r;
-  o.f_nw = w.f_nw;
+  o.f_nw = w.options.f_nw;
   o.rollup_age = w.rollup_age;
-  o.r_ru = w.r_ru;
-  o.f_ru = w.f_ru;
+  o.r_ru = w.options.r_ru;
+  o.f_ru = w.options.f_ru;
   o.r_root = m.root_cutout;
   const bool axial_flight = std::hypot(f.mu_x, f.mu_y) < 0.01;
-  switch (w.far_wake) {
-    case io::FarWake::automatic:
+  switch (w.options.far_wake) {
+    case wake::FarWake::automatic:
       o.far_model = axial_flight ? wake::FarModel::cylinder : wake::FarModel::helix;
       if (!axial_flight) o.far_turns = static_cast<int>(far_helix_turns(k, f));
       break;
-    case io::FarWake::helix:
+    case wake::FarWake::helix:
       o.far_model = wake::FarModel::helix;
       break;
-    case io::FarWake::cylinder:
+    case wake::FarWake::cylinder:
       o.far_model = wake::FarModel::cylinder;
       break;
-    case io::FarWake::none:
+    case wake::FarWake::none:
       o.far_model = wake::FarModel::none;
       break;
   }
-  o.tip_core = w.tip_core;
+  o.tip_core = w.options.core_radius_over_R;
   o.core_growth_age = w.core_growth_given ? w.core_growth_age : 0.0;
-  o.grown_core = w.grown_core;
-  o.inboard_core = w.inboard_core;
+  o.grown_core = w.options.grown_core_over_R;
+  o.inboard_core = w.options.inboard_core_over_R;
   o.tip = k;
   o.sheet = sheet_constants(k, lambda_i);
   o.flap = rotor.flap_angles();
@@ -154,7 +154,7 @@ std::shared_ptr<const WakeInfluence> VortexWakeInflow::build_wake(
     // intersection of this geometry and propagates up the vortex at V_b (seed section 3.1).
     const auto bv = wake::blade_vortex_passages(o, m.root_cutout, 0.0);
     o.core_growth_ages = wake::growth_ages_from_intersections(
-        bv.intersection_age, w.core_growth_increment, w.core_growth_rate, o.turns);
+        bv.intersection_age, w.core_growth_increment, w.options.core_growth_rate, o.turns);
   }
   auto out = std::make_shared<WakeInfluence>();
   out->K1 = k.K1;
@@ -168,11 +168,11 @@ std::shared_ptr<const WakeInfluence> VortexWakeInflow::build_wake(
   std::vector<double> r;
   for (const auto& p : m.points) r.push_back(p.r);
   out->C = wake::blade_influence(o, r);
-  if (w.lifting_surface) {
+  if (w.options.lifting_surface) {
     std::vector<double> chord;
     for (const auto& p : m.points) chord.push_back(p.chord);
     wake::EncounterCorrection e;
-    e.cutoff_chords = w.lifting_surface_cutoff_chords;
+    e.cutoff_chords = w.options.lifting_surface_cutoff_chords;
     wake::correct_vortex_encounters(o, r, chord, e, out->C);
   }
   return out;
@@ -305,10 +305,10 @@ void VortexWakeInflow::solve_wake(RotorCoupling& rotor, InflowState& state,
   std::vector<int> argmax(J, 0), argmax_used(J, -1);
   Eigen::MatrixXd gain;  // J x P Newton sensitivity factors, from max_circulation
   SecantUpdate lambda_update, CT_update;
-  for (int g = 1; g <= w.geometry_iterations; ++g) {
+  for (int g = 1; g <= w.options.geometry_iterations; ++g) {
     bool converged = false;
     Eigen::PartialPivLU<Eigen::MatrixXd> newton;
-    for (int it = 1; it <= w.max_iterations; ++it) {
+    for (int it = 1; it <= w.options.max_iterations; ++it) {
       const auto hb = rotor.solve_motion(wake_inflow(rotor, state), monitor);
       info.revolutions += hb.revolutions;
       info.motion_residual = hb.residual;
@@ -350,7 +350,7 @@ void VortexWakeInflow::solve_wake(RotorCoupling& rotor, InflowState& state,
                             std::max(plain.lpNorm<Eigen::Infinity>(), 1e-300);
       if (!(growth <= 4.0)) step *= std::isfinite(growth) ? 4.0 / growth : 0.0;
       if (!step.allFinite()) step = plain;
-      state.gamma_used += w.circulation_lag * step;
+      state.gamma_used += w.options.circulation_lag * step;
       if (monitor.stop_requested()) {
         info.status = SolverStatus::interrupted;
         info.message = "interrupted";
@@ -359,7 +359,7 @@ void VortexWakeInflow::solve_wake(RotorCoupling& rotor, InflowState& state,
     }
     if (!converged) {
       info.message = "circulation iteration did not converge in inflow.wake.max_iterations = " +
-                     std::to_string(w.max_iterations) + " iterations";
+                     std::to_string(w.options.max_iterations) + " iterations";
       return;
     }
     // Update the geometry with the thrust and mean inflow; done when settled. Each solves a
@@ -376,7 +376,7 @@ void VortexWakeInflow::solve_wake(RotorCoupling& rotor, InflowState& state,
     if (update_geometry(rotor, state, CT, lambda_i, monitor, info)) return;
   }
   info.message = "wake geometry did not settle in inflow.wake.geometry_iterations = " +
-                 std::to_string(w.geometry_iterations) + " updates";
+                 std::to_string(w.options.geometry_iterations) + " updates";
 }
 
 }  // namespace rotorcraft::inflow

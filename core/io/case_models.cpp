@@ -63,48 +63,17 @@ inflow::InflowSettings inflow_settings(const Case& c, const rotor::RotorModel& m
 
   const Wake& w = c.inflow.wake;
   auto& v = s.wake;
-  v.geometry = w.geometry;
+  v.options = w;
   v.geometry_name = to_string(w.geometry);
-  v.far_wake = w.far_wake;
-  v.turns = w.turns;
-  v.far_turns = w.far_turns;
   v.tip_radius = is_set(w.tip_vortex_radius) ? w.tip_vortex_radius : m.tip_loss;
-  v.inboard_strips = w.inboard_strips;
   v.near_steps =
       static_cast<int>(std::lround(w.near_wake_deg / (360.0 / c.solution.azimuth_steps)));
-  v.near_core = w.near_core_over_R;
-  v.f_nw = w.f_nw;
   v.rollup_age = w.rollup_deg * pi / 180.0;
-  v.r_ru = w.r_ru;
-  v.f_ru = w.f_ru;
-  v.tip_core = w.core_radius_over_R;
-  v.inboard_core = w.inboard_core_over_R;
-  v.grown_core = w.grown_core_over_R;
   v.core_growth_given = is_set(w.core_growth_deg);
   v.core_growth_age = v.core_growth_given ? w.core_growth_deg * pi / 180.0 : 0.0;
   v.core_growth_increment = w.core_growth_increment_deg * pi / 180.0;
-  v.core_growth_rate = w.core_growth_rate;
-  v.K1 = w.K1;
-  v.K2 = w.K2;
-  v.f1 = w.f1;
-  v.f2 = w.f2;
-  v.K3 = w.K3;
-  v.K4 = w.K4;
-  v.sheet_K1 = w.sheet_K1;
-  v.sheet_K2 = w.sheet_K2;
-  v.sheet_f1 = w.sheet_f1;
-  v.sheet_f2 = w.sheet_f2;
-  v.sheet_K3 = w.sheet_K3;
-  v.sheet_K4 = w.sheet_K4;
   v.twist_deg = twist_tip_minus_root_deg(c.rotor.blade);
-  v.circulation_lag = w.circulation_lag;
-  v.max_iterations = w.max_iterations;
-  v.geometry_iterations = w.geometry_iterations;
   v.tolerance = c.solution.tolerance;
-  v.lifting_surface = w.lifting_surface;
-  v.lifting_surface_cutoff_chords = w.lifting_surface_cutoff_chords;
-  v.solver = w.solver;
-  v.freeze_geometry = w.freeze_geometry;
   v.relaxation.max_iterations = w.free_iterations;
   v.relaxation.relaxation = is_set(w.free_relaxation) ? w.free_relaxation : 0.5;
   v.relaxation.tolerance = w.free_tolerance;
@@ -177,6 +146,7 @@ solvers::RotorProblem rotor_problem(const Case& c) {
     p.elastic = cache->at(p.modes_collective);
     p.modes_at = [cache](double collective) { return cache->at(collective); };
     p.follow_trim = mi.follow_trim;
+    p.follow_trim_tolerance = mi.follow_trim_tolerance_deg * deg;
   }
   auto& hb = p.harmonic_balance;
   hb.azimuth_steps = c.solution.azimuth_steps;

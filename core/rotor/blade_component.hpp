@@ -88,7 +88,7 @@ inline aero::SectionOptions section_options(const RotorModel& m) {
   o.tip_mach = m.tip_mach;
   o.yawed_flow = m.yawed_flow;
   o.radial_drag = m.radial_drag;
-  o.linear = m.section_model == io::SectionModel::linear;
+  o.linear = m.section_model == rotor::SectionModel::linear;
   o.linear_lift_slope = m.linear_lift_slope;
   o.linear_drag = m.linear_drag;
   return o;

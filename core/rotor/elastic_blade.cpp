@@ -103,7 +103,7 @@ ModalBlade modal_blade(const RotorModel& model, const structure::BladeStructure&
     if (curvature > 1e-9)
       b.structural_damping[j] = blade.structural_damping * std::sqrt(b.nu2[j]) * b.mass[j];
   }
-  if (model.hub_type == io::HubType::gimballed || model.hub_type == io::HubType::teetering)
+  if (model.hub_type == rotor::HubType::gimballed || model.hub_type == rotor::HubType::teetering)
     add_hub_rotation(b, model);
   return b;
 }

@@ -27,7 +27,7 @@ RigidBladeComponent::RigidBladeComponent(const RotorModel& model)
     C_(1, 1) = model.lag.damper + cl / model.lag.inertia;
   }
   const bool hinged =
-      model.hub_type == io::HubType::articulated || model.hub_type == io::HubType::hingeless;
+      model.hub_type == rotor::HubType::articulated || model.hub_type == rotor::HubType::hingeless;
   flap_preload_ = hinged ? model.flap.spring * model.precone : 0.0;
   gyroscopic_arm_ = 1.0 + model.flap.e * model.flap.first_moment / model.flap.inertia;
   beta_offset_ = hinged ? 0.0 : model.precone;

@@ -4,9 +4,9 @@ namespace rotorcraft::rotor {
 
 bool RotorModel::flap_harmonic_allowed(int n) const {
   switch (hub_type) {
-    case io::HubType::gimballed:
+    case rotor::HubType::gimballed:
       return n > 0 && (n % blades == 1 || n % blades == blades - 1);
-    case io::HubType::teetering:
+    case rotor::HubType::teetering:
       return n % 2 == 1;
     default:
       return true;

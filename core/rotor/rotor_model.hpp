@@ -13,7 +13,7 @@
 
 #include "core/aero/radial_point.hpp"
 #include "core/airfoil/airfoil_table.hpp"
-#include "core/io/case_input.hpp"
+#include "core/rotor/rotor_options.hpp"
 
 namespace rotorcraft::rotor {
 
@@ -35,8 +35,8 @@ struct HingeDof {
 struct RotorModel {
   std::string name;
   int blades = 0;
-  io::Rotation rotation = io::Rotation::counterclockwise;
-  io::HubType hub_type = io::HubType::articulated;
+  rotor::Rotation rotation = rotor::Rotation::counterclockwise;
+  rotor::HubType hub_type = rotor::HubType::articulated;
   // Dimensional reference values (kept for output only)
   double radius = 0, omega = 0, density = 0, speed_of_sound = 0, gravity = 0;
   double tip_speed = 0;
@@ -52,7 +52,7 @@ struct RotorModel {
   double pitch_flap = 0;    // K_P = tan(delta3)
   bool yawed_flow = true;
   bool radial_drag = true;
-  io::SectionModel section_model = io::SectionModel::table;
+  rotor::SectionModel section_model = rotor::SectionModel::table;
   double linear_lift_slope = 5.73, linear_drag = 0.0;
   bool has_lag = false;
   HingeDof flap;

@@ -33,7 +33,7 @@ RotorSolution RotorSolver::solution() const {
   const int P = static_cast<int>(m.points.size());
   const int n = blade_->dof_count();
   const int N = m.blades;
-  const bool mirror = m.rotation == io::Rotation::clockwise;
+  const bool mirror = m.rotation == rotor::Rotation::clockwise;
   s.blades = N;
   s.sigma = m.sigma;
   s.lock_number = m.lock_number;
@@ -56,7 +56,7 @@ RotorSolution RotorSolver::solution() const {
     const int hub = elastic->modes().hub_dof, torsion = elastic->modes().torsion_first;
     for (int k = 0; k < n; ++k) {
       if (k == hub) {
-        s.dof_names.push_back(m.hub_type == io::HubType::teetering ? "teeter" : "gimbal");
+        s.dof_names.push_back(m.hub_type == rotor::HubType::teetering ? "teeter" : "gimbal");
       } else if (torsion >= 0 && k >= torsion) {
         s.dof_names.push_back("torsion " + std::to_string(k - torsion + 1));
       } else {

@@ -40,6 +40,7 @@ struct RotorProblem {
   std::function<std::shared_ptr<const rotor::ModalBlade>(double collective)> modes_at;
   double modes_collective = 0;    // rad, the collective of `elastic`
   bool follow_trim = false;
+  double follow_trim_tolerance = 0;  // rad: the collective change that ends the passes
   HarmonicBalanceOptions harmonic_balance;
   // Operating condition: the air's velocity relative to the hub, / (Omega R), horizontal (mu)
   // and climb; steady shaft angular rates / Omega in the rotor's shaft axes (x aft, y toward

@@ -9,25 +9,25 @@ namespace rotorcraft::solvers {
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-double& variable_ref(OperatingPoint& op, io::TrimVariable v) {
+double& variable_ref(OperatingPoint& op, TrimVariable v) {
   switch (v) {
-    case io::TrimVariable::collective: return op.controls.theta0;
-    case io::TrimVariable::cyclic_cos: return op.controls.theta1c;
-    case io::TrimVariable::cyclic_sin: return op.controls.theta1s;
-    case io::TrimVariable::shaft_angle: return op.shaft_angle;
+    case TrimVariable::collective: return op.controls.theta0;
+    case TrimVariable::cyclic_cos: return op.controls.theta1c;
+    case TrimVariable::cyclic_sin: return op.controls.theta1s;
+    case TrimVariable::shaft_angle: return op.shaft_angle;
   }
   return op.controls.theta0;
 }
 
 // Residuals are compared in common units: coefficients over sigma, angles in radians.
-double residual_scale(io::TrimTarget t, double sigma) {
+double residual_scale(TrimTarget t, double sigma) {
   switch (t) {
-    case io::TrimTarget::CT:
-    case io::TrimTarget::CP:
-    case io::TrimTarget::CQ: return 1.0 / sigma;
-    case io::TrimTarget::beta0_deg:
-    case io::TrimTarget::beta1c_deg:
-    case io::TrimTarget::beta1s_deg: return deg;
+    case TrimTarget::CT:
+    case TrimTarget::CP:
+    case TrimTarget::CQ: return 1.0 / sigma;
+    case TrimTarget::beta0_deg:
+    case TrimTarget::beta1c_deg:
+    case TrimTarget::beta1s_deg: return deg;
     default: return 1.0;
   }
 }
@@ -128,32 +128,32 @@ TrimProblem wind_tunnel_problem(const WindTunnelTrim& trim, double sigma) {
   p.residual_scale.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& t = trim.targets[static_cast<std::size_t>(i)];
-    p.targets.push_back(io::to_string(t.target));
+    p.targets.push_back(to_string(t.target));
     p.target_values[i] = t.value;
     p.residual_scale[i] = residual_scale(t.target, sigma);
   }
-  for (const auto v : trim.variables) p.variables.push_back(io::to_string(v));
+  for (const auto v : trim.variables) p.variables.push_back(to_string(v));
   p.settings = trim.settings;
   return p;
 }
 
-double trim_measure(io::TrimTarget t, const RotorSolver& solver) {
+double trim_measure(TrimTarget t, const RotorSolver& solver) {
   const auto& L = solver.mean_loads();
   const double sigma = solver.model().sigma;
   const double a = solver.point().shaft_angle;
-  const double ys = solver.model().rotation == io::Rotation::clockwise ? -1.0 : 1.0;
+  const double ys = solver.model().rotation == rotor::Rotation::clockwise ? -1.0 : 1.0;
   switch (t) {
-    case io::TrimTarget::CT: return L.CT;
-    case io::TrimTarget::CT_over_sigma: return L.CT / sigma;
-    case io::TrimTarget::CP:
-    case io::TrimTarget::CQ: return L.CQ;
-    case io::TrimTarget::CP_over_sigma: return L.CQ / sigma;
-    case io::TrimTarget::beta0_deg: return L.beta0 / deg;
-    case io::TrimTarget::beta1c_deg: return L.beta1c / deg;
-    case io::TrimTarget::beta1s_deg: return L.beta1s / deg;
-    case io::TrimTarget::CX_over_sigma: return -(L.CT * std::sin(a) + L.CH * std::cos(a)) / sigma;
-    case io::TrimTarget::CMx_over_sigma: return ys * L.CMx / sigma;
-    case io::TrimTarget::CMy_over_sigma: return L.CMy / sigma;
+    case TrimTarget::CT: return L.CT;
+    case TrimTarget::CT_over_sigma: return L.CT / sigma;
+    case TrimTarget::CP:
+    case TrimTarget::CQ: return L.CQ;
+    case TrimTarget::CP_over_sigma: return L.CQ / sigma;
+    case TrimTarget::beta0_deg: return L.beta0 / deg;
+    case TrimTarget::beta1c_deg: return L.beta1c / deg;
+    case TrimTarget::beta1s_deg: return L.beta1s / deg;
+    case TrimTarget::CX_over_sigma: return -(L.CT * std::sin(a) + L.CH * std::cos(a)) / sigma;
+    case TrimTarget::CMx_over_sigma: return ys * L.CMx / sigma;
+    case TrimTarget::CMy_over_sigma: return L.CMy / sigma;
   }
   return 0.0;
 }
@@ -183,14 +183,14 @@ RotorSolution solve_rotor(const RotorProblem& problem, const WindTunnelTrim& tri
       !problem.modes_at)
     return s;
   // The modes at the trimmed collective (they turn with the pitch), then the trim again from
-  // the last controls; until the collective settles within 0.1 deg, at most 3 times.
+  // the last controls; until the collective settles within the tolerance, at most 3 times.
   double at = problem.modes_collective;
   if (s.trim.stages.empty())
     s.trim.stages.push_back("modes at collective " + std::to_string(at / deg) + " deg: " +
                             to_string(s.trim.status) + " in " +
                             std::to_string(s.trim.iterations) + " iterations");
   for (int pass = 0; pass < 3 && s.trim.status == SolverStatus::converged; ++pass) {
-    if (std::abs(s.collective - at) < 0.1 * deg) break;
+    if (std::abs(s.collective - at) < problem.follow_trim_tolerance) break;
     RotorProblem again = problem;
     at = s.collective;
     again.elastic = problem.modes_at(at);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/common/interrupt.hpp"
-#include "core/io/case_input.hpp"  // trim target and variable enums (moving to core/solvers)
+#include "core/solvers/trim_options.hpp"
 #include "core/solvers/rotor_solver.hpp"
 #include "core/solvers/trim_problem.hpp"
 
@@ -16,8 +16,8 @@ namespace rotorcraft::solvers {
 // The trim of a case as data: targets with their values, the variables, the settings. No
 // targets: fixed controls.
 struct WindTunnelTrim {
-  std::vector<io::TrimTargetValue> targets;
-  std::vector<io::TrimVariable> variables;
+  std::vector<TrimTargetValue> targets;
+  std::vector<TrimVariable> variables;
   TrimSettings settings;
   bool active() const { return !targets.empty(); }
 };
@@ -41,12 +41,12 @@ RotorSolution trim_rotor(RotorSolver& solver, const WindTunnelTrim& trim,
 // inflow first, then the prescribed wake (for the free wake), then the model itself, each from
 // the previous stage's controls and Jacobian; TrimInfo.stages reports each stage. A failed stage
 // stops there with its status. With problem.follow_trim the modes are recomputed at the
-// trimmed collective and the trim repeated until the collective moves by less than 0.1 deg (at
-// most 3 times).
+// trimmed collective and the trim repeated until the collective moves by less than
+// problem.follow_trim_tolerance (at most 3 times).
 RotorSolution solve_rotor(const RotorProblem& problem, const WindTunnelTrim& trim, bool trimmed,
                           const Monitor& monitor = {});
 
 // Value of a trim target for the present solution (target units: coefficients, degrees).
-double trim_measure(io::TrimTarget t, const RotorSolver& solver);
+double trim_measure(TrimTarget t, const RotorSolver& solver);
 
 }  // namespace rotorcraft::solvers
