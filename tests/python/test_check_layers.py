@@ -51,11 +51,21 @@ def test_unknown_module_fails(tmp_path):
     assert cl.main(["--root", str(tmp_path)]) == 1
 
 
-def test_known_violations_pass_unless_strict(tmp_path, capsys):
+def test_known_violations_pass_unless_strict(tmp_path, capsys, monkeypatch):
+    # The mechanism, with an allowlist of two entries (the project's own list is empty).
     cl = load()
+    monkeypatch.setattr(cl, "KNOWN", {("core/rotor/a.hpp", "core/io/case_input.hpp"): "test",
+                                      ("core/rotor/b.hpp", "core/io/case_input.hpp"): "stale"})
     (file, inc), _ = next(iter(cl.KNOWN.items()))
     write(tmp_path, file, f'#include "{inc}"\n')
     assert cl.main(["--root", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert "known:" in out and "stale:" in out  # the other entries do not occur here
     assert cl.main(["--root", str(tmp_path), "--strict"]) == 1
+
+
+def test_the_project_has_no_upward_includes_at_all():
+    # Since the architecture change nothing is tolerated: the strict check passes on the tree.
+    cl = load()
+    assert cl.KNOWN == {}
+    assert cl.main(["--strict"]) == 0
