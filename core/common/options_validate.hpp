@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/common/options.hpp"
 #include "core/common/radial_table.hpp"
 

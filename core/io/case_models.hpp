@@ -28,6 +28,12 @@ rotor::RotorModel build_rotor_model(const Case& c);
 // ... without validating (for a case validated already).
 rotor::RotorModel rotor_model(const Case& c);
 
+// With a structural section table, the rigid-blade inertia (flap inertia, Lock number) comes from
+// its mass column; a rotor.blade.lock_number or mass_per_length given as well must agree with it
+// (flap inertia and blade mass within 1e-6 relative). Throws InputError naming the key. Part of
+// validate().
+void check_blade_inertia(const Case& c);
+
 // Translate and solve: fixed controls (trim = false) or trimmed as the case says.
 solvers::RotorSolution solve_case(const Case& c, bool trim, const Monitor& monitor = {});
 

@@ -39,6 +39,15 @@ void mass_integrals(const RadialTable& m_per_length, double scale, double e, rot
   }
 }
 
+double mean_chord_over_R(const Case& c) {
+  // Mean chord over the whole radius (the seed's c_m, sigma = N c_m / (pi R)).
+  const auto q = numerics::gauss_legendre(24, 0.0, 1.0);
+  double s = 0;
+  for (std::size_t i = 0; i < q.nodes.size(); ++i)
+    s += q.weights[i] * c.rotor.blade.chord(q.nodes[i]);
+  return s / c.rotor.radius;
+}
+
 // Uniform blade from the hinge to the tip with the given inertia about the hinge.
 void uniform_blade(double inertia, double e, rotor::HingeDof& dof) {
   const double l = 1.0 - e;
@@ -78,13 +87,7 @@ rotor::RotorModel rotor_model(const Case& c) {
   m.linear_lift_slope = bl.linear_lift_slope;
   m.linear_drag = bl.linear_drag;
 
-  // Mean chord over the whole radius (the seed's c_m, sigma = N c_m / (pi R)).
-  {
-    const auto q = numerics::gauss_legendre(24, 0.0, 1.0);
-    double s = 0;
-    for (std::size_t i = 0; i < q.nodes.size(); ++i) s += q.weights[i] * bl.chord(q.nodes[i]);
-    m.c_mean = s / ro.radius;
-  }
+  m.c_mean = mean_chord_over_R(c);
   m.sigma = m.blades * m.c_mean / std::numbers::pi;
 
   // Airfoil stations.
@@ -195,6 +198,34 @@ rotor::RotorModel rotor_model(const Case& c) {
   require(m.flap.nu2 > 0.0, "rotor.hub.flap_frequency_per_rev", std::sqrt(std::abs(m.flap.nu2)),
           "the flap frequency must be > 0");
   return m;
+}
+
+void check_blade_inertia(const Case& c) {
+  const Blade& bl = c.rotor.blade;
+  const bool has_lock = is_set(bl.lock_number), has_mass = table_given(bl.mass_per_length);
+  if (!bl.structure.given() || (!has_lock && !has_mass)) return;
+  const double rho_R2 = c.environment.density * c.rotor.radius * c.rotor.radius;
+  const bool at_center =
+      c.rotor.hub.type == HubType::gimballed || c.rotor.hub.type == HubType::teetering;
+  const double e = at_center ? 0.0 : c.rotor.hub.flap_hinge_over_R;
+  rotor::HingeDof table, given;
+  mass_integrals(RadialTable{bl.structure.r_over_R, bl.structure.mass_per_length}, 1.0 / rho_R2,
+                 e, table);
+  const double lock_of_table = bl.lock_lift_slope * mean_chord_over_R(c) / table.inertia;
+  auto differ = [](double a, double b) { return !(std::abs(a - b) <= 1e-6 * std::abs(b)); };
+  if (has_lock) {
+    require(!differ(bl.lock_number, lock_of_table), "rotor.blade.lock_number", bl.lock_number,
+            "with rotor.blade.structure the blade inertia comes from its mass_per_length (Lock "
+            "number " + to_text(lock_of_table) + "): leave lock_number out, or give that value");
+    return;
+  }
+  mass_integrals(bl.mass_per_length, 1.0 / rho_R2, e, given);
+  require(!differ(given.inertia, table.inertia) && !differ(given.mass, table.mass),
+          "rotor.blade.mass_per_length", "a different mass distribution",
+          "with rotor.blade.structure the blade inertia comes from its mass_per_length (flap "
+          "inertia " + to_text(table.inertia * rho_R2 * std::pow(c.rotor.radius, 3)) +
+              " kg m^2, mass " + to_text(table.mass * rho_R2 * c.rotor.radius) +
+              " kg): leave rotor.blade.mass_per_length out, or give the same distribution");
 }
 
 rotor::RotorModel build_rotor_model(const Case& c) {

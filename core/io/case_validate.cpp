@@ -14,6 +14,7 @@
 #include "base/error.hpp"
 #include "core/common/options_validate.hpp"
 #include "core/io/case_input.hpp"
+#include "core/io/case_models.hpp"
 
 namespace rotorcraft::io {
 
@@ -143,10 +144,16 @@ void validate_blade(const Blade& b) {
   // by its declaration).
   const bool has_lock = is_set(b.lock_number);
   const bool has_mass = b.mass_per_length.given();
-  if (has_lock == has_mass) {
-    fail(k + "lock_number",
-         has_lock ? text(b.lock_number) + " and a mass_per_length" : "(not given)",
-         "give exactly one of rotor.blade.lock_number or rotor.blade.mass_per_length (kg/m)");
+  if (has_lock && has_mass) {
+    fail(k + "lock_number", text(b.lock_number) + " and a mass_per_length",
+         "give at most one of rotor.blade.lock_number or rotor.blade.mass_per_length (kg/m)");
+  }
+  // With a structural section table the rigid-blade inertia comes from its mass column
+  // (check_blade_inertia, once the whole case is valid).
+  if (!b.structure.given() && !has_lock && !has_mass) {
+    fail(k + "lock_number", "(not given)",
+         "give exactly one of rotor.blade.lock_number or rotor.blade.mass_per_length (kg/m), "
+         "or the structural section table rotor.blade.structure");
   }
   validate_structure(b.structure, k + "structure");
   if (b.structure.given() && b.modes.torsion > 0 && b.structure.polar_inertia.empty())
@@ -355,6 +362,7 @@ void validate(const Case& c) {
          "the vortex wake needs a multiple of the number of blades (" +
              std::to_string(c.rotor.blades) + ") so that every blade sits on an azimuth point");
   }
+  check_blade_inertia(c);
 }
 
 }  // namespace rotorcraft::io

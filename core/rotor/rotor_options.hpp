@@ -195,7 +195,7 @@ void visit_fields(AirfoilStation& o, V& v) {
 
 template <class V>
 void visit_fields(BladeOptions& o, V& v) {
-  v.exactly_one_of({"lock_number", "mass_per_length"});
+  v.at_most_one_of({"lock_number", "mass_per_length"});
   v.number("root_cutout_over_R", o.root_cutout_over_R,
            {.contract = true, .doc = "root cut-out as a fraction of R",
             .cross = "0 <= value < `tip_loss`"});
@@ -232,7 +232,10 @@ void visit_fields(BladeOptions& o, V& v) {
             .note = "drag only outboard of r = B R"});
   v.number("lock_number", o.lock_number,
            {.min = 0, .min_open = true, .nullable = true, .contract = true,
-            .doc = "blade Lock number gamma = rho a c R^4 / I_b", .note = "uniform blade"});
+            .doc = "blade Lock number gamma = rho a c R^4 / I_b",
+            .cross = "exactly one of `lock_number`, `mass_per_length` without a `structure`; "
+                     "with one, neither is needed, and one given must agree with it",
+            .note = "uniform blade"});
   v.radial_table("mass_per_length", o.mass_per_length,
                  {.unit = "kg/m", .min = 0, .min_open = true, .nullable = true,
                   .doc = "blade mass per length in kg/m"});
@@ -256,8 +259,9 @@ void visit_fields(BladeOptions& o, V& v) {
                      "rotating flap-lag bending modes and `modes.torsion` torsion modes (computed "
                      "once at the case's rotor speed and `controls.collective_deg`; precone cones "
                      "the blade from the centre of rotation), and `rc.modes` / `rc.fan_plot` give "
-                     "the modes; `lock_number` or `mass_per_length` still set the rigid-blade "
-                     "normalisation (e.g. the inflow lag)"});
+                     "the modes; the rigid-blade normalisation (flap inertia, Lock number) comes from "
+                     "its `mass_per_length` too, so `lock_number` and `mass_per_length` of the "
+                     "blade are not needed (given, they must agree with the table within 1e-6)"});
   v.section("modes", o.modes, {.contract = true, .doc = "modes of the elastic blade"});
 }
 
