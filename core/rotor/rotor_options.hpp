@@ -233,9 +233,9 @@ void visit_fields(BladeOptions& o, V& v) {
   v.number("lock_number", o.lock_number,
            {.min = 0, .min_open = true, .nullable = true, .contract = true,
             .doc = "blade Lock number gamma = rho a c R^4 / I_b",
-            .cross = "exactly one of `lock_number`, `mass_per_length` without a `structure`; "
-                     "with one, neither is needed, and one given must agree with it",
-            .note = "uniform blade"});
+            .note = "uniform blade; exactly one of `lock_number`, `mass_per_length` without a "
+                    "`structure`; with one, neither is needed, and one given must agree with "
+                    "it"});
   v.radial_table("mass_per_length", o.mass_per_length,
                  {.unit = "kg/m", .min = 0, .min_open = true, .nullable = true,
                   .doc = "blade mass per length in kg/m"});

@@ -30,7 +30,7 @@ def _run(case: Case, trim: bool, progress: bool | None | Callable[[str, int, flo
     solve_rotor = getattr(_core, "solve_rotor", None)
     if solve_rotor is None:
         raise RuntimeError("this build of rotorcraft._core has no rotor solver (solve_rotor)")
-    core = case.to_core()
+    core = case.to_core(validate=False)  # validated once, by the solve's translation
     bar = None
     if callable(progress):
         report = progress

@@ -800,18 +800,21 @@ class Case:
         name = self.data.get("name")
         return name if isinstance(name, str) else _core.Case().name
 
-    def to_core(self) -> Any:
-        """A new ``_core.Case`` with the keys of ``data`` set, validated by ``_core.validate``.
+    def to_core(self, validate: bool = True) -> Any:
+        """A new ``_core.Case`` with the keys of ``data`` set, validated by ``_core.validate``
+        (validate=False: types and key paths only, for a caller that hands the case to a C++
+        solve, which validates it once at its translation boundary).
 
         Raises CaseError naming the key path."""
         core = _core.Case()
         ctx = _Context(self.base_dir, self._tables)
         SCHEMA.fill(core, self.data, "", ctx)
-        try:
-            _core.validate(core)
-        except ValueError as exc:
-            message = str(exc)
-            raise CaseError(message, message.split(":", 1)[0]) from None
+        if validate:
+            try:
+                _core.validate(core)
+            except ValueError as exc:
+                message = str(exc)
+                raise CaseError(message, message.split(":", 1)[0]) from None
         for index, file in ctx.resolved_files.items():
             self.data["rotor"]["blade"]["airfoils"][index]["table"] = file
         return core

@@ -31,6 +31,28 @@ BEFORE = json.loads(
 # Keys that are not results of the analysis (or are counts compared separately).
 _IGNORED = {"name"}
 
+# Changes the architecture issue asks for. The hingeless_blade example gave a rigid-blade
+# mass_per_length of 6 kg/m next to its structural table (15 kg/m inboard of 0.1 R): the two
+# disagreed, and the Lock number came from the 6 kg/m. Now the structure table alone sets the
+# rigid-blade normalisation (the example no longer gives the duplicate); only the reported
+# Lock number changes, and it is checked against the table's inertia below.
+_INTENDED = {"hingeless_blade/solve": {"lock_number"}, "hingeless_blade/trim": {"lock_number"}}
+
+
+def _hingeless_lock_number() -> float:
+    """gamma = rho a c R^4 / I_b, I_b = int_e^R m (r - e)^2 dr of the example's table (m = 15
+    kg/m to 0.1 R, then 6 kg/m; cantilevered at e = 0.05 R), in closed form."""
+    R, e, c, a, rho = 4.9, 0.05 * 4.9, 0.27, 5.73, 1.225
+    step = 0.1 * R
+    I_b = 15.0 * (step - e) ** 3 / 3.0 + 6.0 * ((R - e) ** 3 - (step - e) ** 3) / 3.0
+    return rho * a * c * R**4 / I_b
+
+
+def test_hingeless_lock_number_comes_from_the_structure_table():
+    # The piecewise-constant table is integrated exactly by the Gauss rule on its segments.
+    got = summary("hingeless_blade/solve")["lock_number"]
+    assert got == pytest.approx(_hingeless_lock_number(), rel=1e-12)
+
 
 def _close(a: float, b: float, rel: float, abs_: float) -> bool:
     if math.isnan(a) or math.isnan(b):
@@ -47,9 +69,9 @@ def test_summary_unchanged(name):
     strict = all(
         _close(float(after[k]), float(v), 1e-10, 1e-14)
         for k, v in before.items()
-        if isinstance(v, float) and k not in _IGNORED)
+        if isinstance(v, float) and k not in _IGNORED and k not in _INTENDED.get(name, ()))
     for key, value in before.items():
-        if key in _IGNORED:
+        if key in _IGNORED or key in _INTENDED.get(name, ()):
             continue
         got = after[key]
         if isinstance(value, bool) or isinstance(value, str):

@@ -23,7 +23,6 @@ rotor:
     twist_deg: -8.0
     airfoils: [{r_over_R: 0.0, table: naca0012}]
     tip_loss: 0.97
-    mass_per_length: 6.0    # kg/m (the rigid-blade inertia of the trim)
     structure:
       r_over_R:        [0.0, 0.1, 0.1, 1.0]
       mass_per_length: [15.0, 15.0, 6.0, 6.0]          # kg/m
