@@ -103,7 +103,7 @@ solvers::WindTunnelTrim wind_tunnel_trim(const Trim& t) {
   s.jacobian_step = t.jacobian_step_deg * deg;
   s.max_step = t.max_step_deg * deg;
   s.jacobian_update_every = t.jacobian_update_every;
-  s.variable_limit = 60.0 * deg;
+  s.variable_limit = t.max_variable_deg * deg;
   return out;
 }
 

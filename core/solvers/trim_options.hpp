@@ -61,6 +61,7 @@ struct TrimOptions {
   // as a whole (damped Newton), so a far start does not jump past stall.
   double max_step_deg = 3.0;
   int jacobian_update_every = 0;    // recompute D every n iterations (0 = only at the start)
+  double max_variable_deg = 60.0;   // |trim variable| beyond this: the trim has diverged
 };
 
 template <class V>
@@ -88,6 +89,10 @@ void visit_fields(TrimOptions& o, V& v) {
             .doc = "largest trim-variable change per Newton step in degrees",
             .note = "a longer step is shortened as a whole (damped Newton: a far start does not "
                     "jump past stall)"});
+  v.number("max_variable_deg", o.max_variable_deg,
+           {.unit = "deg", .min = 0, .max = 90, .min_open = true,
+            .doc = "largest |trim variable| in degrees; beyond it the trim stops as diverged",
+            .note = "e.g. raise it for a tiltrotor's shaft angle, lower it to stop early"});
   v.integer("jacobian_update_every", o.jacobian_update_every,
             {.min = 0,
              .doc = "recompute the trim Jacobian every n iterations (0 = only at the start)"});

@@ -92,3 +92,16 @@ def test_damped_newton_trim_from_a_far_start_stays_on_the_attached_branch(ct_ove
     assert far.summary()["trim_iterations"] <= 10
     assert far.summary()["collective_deg"] == pytest.approx(near.summary()["collective_deg"], abs=1e-3)
     assert far.summary()["collective_deg"] < 22.0
+
+
+def test_trim_variable_limit_is_a_case_key():
+    # trim.max_variable_deg (default 60): the model rotor trims near 8 deg collective, so a
+    # 5 deg limit stops the trim as diverged with the limit in the message; 0 is refused.
+    case = rc.load_case(rc.examples.load("model_rotor"),
+                        overrides={"trim.max_variable_deg": 5.0, "controls.collective_deg": 2.0})
+    s = rc.trim(case)
+    assert s.trim_info.status == "diverged", s.trim_info
+    assert "+-5 deg" in s.trim_info.message
+    assert rc.trim(rc.examples.load("model_rotor")).converged
+    with pytest.raises(rc.CaseError, match=r"^trim\.max_variable_deg: got 0"):
+        rc.load_case(rc.examples.load("model_rotor"), overrides={"trim.max_variable_deg": 0.0})
