@@ -21,6 +21,8 @@ def uniform(hub="hingeless", **hub_keys):
     case["rotor"].pop("tip_speed")
     case["rotor"]["hub"] = {"type": hub, "flap_hinge_over_R": 0.0, **hub_keys}
     case["rotor"]["blade"]["twist_deg"] = 0.0
+    # The structure table sets the blade inertia (the model rotor's Lock number would disagree).
+    case["rotor"]["blade"].pop("lock_number")
     case["rotor"]["blade"]["structure"] = {
         "r_over_R": [0.0, 1.0], "mass_per_length": [1.0, 1.0], "EI_flap": [1.0, 1.0],
         "EI_lag": [100.0, 100.0], "GJ": [2.0, 2.0], "polar_inertia": [0.5, 0.5]}

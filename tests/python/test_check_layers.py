@@ -34,12 +34,12 @@ def test_upward_includes_are_found(tmp_path):
     write(tmp_path, "core/aero/a.hpp", '#include "core/rotor/r.hpp"\n#include "core/airfoil/t.hpp"\n')
     write(tmp_path, "core/io/ok.cpp", '#include "core/solvers/s.hpp"\n')  # io may include all
     write(tmp_path, "core/common/c.hpp", '#include "core/numerics/n.hpp"\n')  # same layer
-    write(tmp_path, "wake_kernels/k.cpp", '#include "base/error.hpp"\n')
+    write(tmp_path, "wake_kernels/k.cpp", '#include "core/common/error.hpp"\n')
     write(tmp_path, "base/b.hpp", '#include "wake_kernels/views.hpp"\n')
     found = {(f, inc) for f, _, inc, _ in cl.violations(tmp_path)}
     assert found == {
         ("core/aero/a.hpp", "core/rotor/r.hpp"),
-        ("wake_kernels/k.cpp", "base/error.hpp"),
+        ("wake_kernels/k.cpp", "core/common/error.hpp"),
         ("base/b.hpp", "wake_kernels/views.hpp"),
     }
     assert cl.main(["--root", str(tmp_path)]) == 1
