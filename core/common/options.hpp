@@ -25,6 +25,10 @@
 //                                        bool set true when a number was given (the twist)
 //   number_list(key, std::vector<double>&, spec)
 //   section(key, Sub&, spec)             a nested struct with its own visit_fields
+//   section_list(key, std::vector<Sub>&, spec)   a list of sections, each element a Sub with its
+//                                        own visit_fields (key paths rotors[1].blade.chord);
+//                                        spec.unique names the element key each element gives,
+//                                        once per list (the rotors' name)
 //   subsection(key, spec, f)             a YAML subsection whose keys live in the same struct:
 //                                        f(v) declares them (inflow.linear.f_x -> inflow.f_x)
 //   special(key, T&, spec)               a kind only the case loader understands (spec.kind:
@@ -63,6 +67,9 @@ struct Spec {
   const char* note = "";      // optional longer text for docs/case-format.md only
   const char* kind = "";      // special(): the loader's kind
   const char* future = "";    // choice(): comma-separated names recognised, not available yet
+  const char* unique = "";    // section_list(): the element key every element gives, each value
+                              // once per list ("name"); the loader requires it, and the explicit
+                              // checks (case_validate.cpp) test that the values differ
 };
 
 // The bool a radial table sets when it was given as a number (twist: a linear twist).

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/common/error.hpp"
+#include "base/error.hpp"
 #include "core/common/options.hpp"
 #include "core/common/radial_table.hpp"
 
@@ -85,6 +85,13 @@ class FieldValidator {
   void section(const char* key, S& sub, const Spec&) {
     FieldValidator v(prefix_ + key + ".");
     visit_fields(sub, v);
+  }
+  template <class S>
+  void section_list(const char* key, std::vector<S>& list, const Spec&) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      FieldValidator v(index_key(prefix_ + key, i) + ".");
+      visit_fields(list[i], v);
+    }
   }
   template <class F>
   void subsection(const char* key, const Spec&, F&& declare) {

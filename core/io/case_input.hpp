@@ -6,6 +6,7 @@
 // file contains. validate() (case_validate.cpp) checks every value and names its key path.
 // The nondimensional analysis model is built from this at one boundary (rotor::RotorModel).
 #include <string>
+#include <vector>
 
 #include "core/aero/environment_options.hpp"
 #include "core/common/options.hpp"
@@ -33,6 +34,7 @@ using rotor::SectionModel;
 using Hub = rotor::HubOptions;
 using Blade = rotor::BladeOptions;
 using Rotor = rotor::RotorOptions;
+using Installation = rotor::InstallationOptions;
 using Operating = rotor::OperatingOptions;
 using Controls = rotor::ControlsOptions;
 using BladeStructureInput = structure::BladeStructureOptions;
@@ -58,7 +60,8 @@ using wake::to_string;
 struct Case {
   std::string name = "rotor case";
   Environment environment;
-  Rotor rotor;
+  Rotor rotor;                // the one-rotor case (ignored when `rotors` is given)
+  std::vector<Rotor> rotors;  // an aircraft case: several rotors, each with its name
   Operating operating;
   Inflow inflow;
   Solution solution;
@@ -70,11 +73,19 @@ template <class V>
 void visit_fields(Case& c, V& v) {
   v.text("name", c.name, {.contract = true, .doc = "case name, used in output"});
   v.section("environment", c.environment, {.contract = true, .doc = "atmosphere"});
-  v.section("rotor", c.rotor, {.required = true, .contract = true, .doc = "the rotor"});
-  v.unavailable("rotors",
-                "aircraft cases with several rotors ('rotors') are not available yet; give one "
-                "rotor under 'rotor'",
-                {.contract = true, .doc = "aircraft with several rotors"});
+  // `rotor` is required unless `rotors` is given (a required key of a group: required when no
+  // other key of its group is given).
+  v.at_most_one_of({"rotor", "rotors"});
+  v.section("rotor", c.rotor,
+            {.required = true, .contract = true, .doc = "the rotor",
+             .note = "or `rotors`, not both"});
+  v.section_list("rotors", c.rotors,
+                 {.contract = true, .doc = "the rotors of an aircraft, a list of rotor sections",
+                  .note = "each element has the keys of `rotor` and its own `name`, each name "
+                          "once; the first rotor's radius is the aircraft's reference length; "
+                          "solving several rotors together needs the aircraft model (free-flight "
+                          "trim), not available yet",
+                  .unique = "name"});
   v.section("operating", c.operating, {.contract = true, .doc = "flight condition"});
   v.section("inflow", c.inflow, {.contract = true, .doc = "inflow model"});
   v.section("solution", c.solution, {.contract = true, .doc = "discretisation and convergence"});
@@ -85,5 +96,13 @@ void visit_fields(Case& c, V& v) {
 
 // Throws InputError (key path, value, what is allowed) for the first invalid value.
 void validate(const Case& c);
+
+// The rotors of a case and their key paths: {c.rotor, "rotor"} when `rotors` is empty, else
+// each element of `rotors` with "rotors[i]".
+struct CaseRotor {
+  const Rotor& rotor;
+  std::string key;
+};
+std::vector<CaseRotor> case_rotors(const Case& c);
 
 }  // namespace rotorcraft::io

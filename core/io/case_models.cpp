@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "base/error.hpp"
 #include "core/inflow/inflow_model.hpp"
 #include "core/io/case_modes.hpp"
 
@@ -167,9 +168,42 @@ solvers::RotorProblem rotor_problem(const Case& c) {
   p.initial.controls.theta1c = c.controls.cyclic_cos_deg * deg;
   p.initial.controls.theta1s = c.controls.cyclic_sin_deg * deg;
   p.initial.shaft_angle = o.shaft_angle_deg * deg;
-  p.installation.shaft_tilt = p.initial.shaft_angle;
   p.inflow = inflow::make_inflow_model(to_string(c.inflow.model), inflow_settings(c, m));
   return p;
+}
+
+// The installation in analysis units: position / the reference length (m), angles in rad.
+solvers::RotorInstallation installation(const Installation& in, double reference_length) {
+  solvers::RotorInstallation out;
+  out.x = in.position[0] / reference_length;
+  out.y = in.position[1] / reference_length;
+  out.z = in.position[2] / reference_length;
+  out.shaft_tilt = in.shaft_tilt_deg * deg;
+  out.shaft_cant = in.shaft_cant_deg * deg;
+  out.speed_ratio = in.speed_ratio;
+  return out;
+}
+
+// The problems of the case's rotors, in order: `rotor`, or each element of `rotors` seen as the
+// one-rotor case (a copy of the case with `rotor` replaced by that element), so that
+// rotor_problem() reads every rotor the same way. The aircraft's reference length is the first
+// rotor's radius.
+std::vector<solvers::RotorProblem> rotor_problems(const Case& c) {
+  std::vector<solvers::RotorProblem> out;
+  if (c.rotors.empty()) {
+    out.push_back(rotor_problem(c));
+    out.back().installation = installation(c.rotor.installation, c.rotor.radius);
+    return out;
+  }
+  const double reference_length = c.rotors.front().radius;
+  for (const Rotor& r : c.rotors) {
+    Case one = c;
+    one.rotors.clear();
+    one.rotor = r;
+    out.push_back(rotor_problem(one));
+    out.back().installation = installation(r.installation, reference_length);
+  }
+  return out;
 }
 
 }  // namespace
@@ -177,13 +211,17 @@ solvers::RotorProblem rotor_problem(const Case& c) {
 CaseModels case_models(const Case& c) {
   validate(c);
   CaseModels out;
-  out.rotors.push_back(rotor_problem(c));
+  out.rotors = rotor_problems(c);
   out.trim = wind_tunnel_trim(c.trim);
   return out;
 }
 
 solvers::RotorSolution solve_case(const Case& c, bool trim, const Monitor& monitor) {
   const CaseModels models = case_models(c);
+  if (models.rotors.size() > 1)
+    throw InputError("rotors", std::to_string(models.rotors.size()) + " rotors",
+                     "solving several rotors together needs the aircraft model (free-flight "
+                     "trim), not available yet: give one rotor");
   return solvers::solve_rotor(models.rotors.front(), models.trim, trim, monitor);
 }
 

@@ -15,7 +15,8 @@
 namespace rotorcraft::io {
 
 struct CaseModels {
-  // The rotors of the case with their installation (today one: the case's `rotor`).
+  // The rotors of the case with their installation, in order: one for `rotor`, one per element
+  // of `rotors`. Positions are / the first rotor's radius (the aircraft's reference length).
   std::vector<solvers::RotorProblem> rotors;
   solvers::WindTunnelTrim trim;  // no targets: fixed controls
 };
@@ -28,7 +29,8 @@ rotor::RotorModel build_rotor_model(const Case& c);
 // ... without validating (for a case validated already).
 rotor::RotorModel rotor_model(const Case& c);
 
-// Translate and solve: fixed controls (trim = false) or trimmed as the case says.
+// Translate and solve: fixed controls (trim = false) or trimmed as the case says. One rotor
+// only: several rotors throw InputError naming `rotors` (the aircraft model is not available).
 solvers::RotorSolution solve_case(const Case& c, bool trim, const Monitor& monitor = {});
 
 }  // namespace rotorcraft::io

@@ -30,35 +30,39 @@ using options::positive;
 using options::text;
 
 // One of a spring (N m/rad) or a rotating frequency (per rev) for a hinge; not both.
-void spring_or_frequency(double spring, double frequency, const std::string& name) {
-  const std::string k = "rotor.hub." + name;
+// `kh`: the hub's key path ("rotor.hub", "rotors[1].hub").
+void spring_or_frequency(double spring, double frequency, const std::string& name,
+                         const std::string& kh) {
+  const std::string k = kh + "." + name;
   if (is_set(frequency) && spring > 0) {
     fail(k + "_frequency_per_rev", text(frequency),
-         "give either rotor.hub." + name + "_spring (got " + text(spring) + ") or rotor.hub." +
+         "give either " + kh + "." + name + "_spring (got " + text(spring) + ") or " + kh + "." +
              name + "_frequency_per_rev, not both");
   }
 }
 
-void validate_hub(const Hub& h, int blades) {
-  spring_or_frequency(h.flap_spring, h.flap_frequency_per_rev, "flap");
-  spring_or_frequency(h.lag_spring, h.lag_frequency_per_rev, "lag");
+// `kr`: the rotor's key path ("rotor", "rotors[1]").
+void validate_hub(const Hub& h, int blades, const std::string& kr) {
+  const std::string kh = kr + ".hub";
+  spring_or_frequency(h.flap_spring, h.flap_frequency_per_rev, "flap", kh);
+  spring_or_frequency(h.lag_spring, h.lag_frequency_per_rev, "lag", kh);
   if (h.type == HubType::teetering && blades != 2) {
-    fail("rotor.blades", std::to_string(blades), "a teetering hub (rotor.hub.type) has 2 blades");
+    fail(kr + ".blades", std::to_string(blades), "a teetering hub (" + kh + ".type) has 2 blades");
   }
   if (h.lag && h.lag_hinge_over_R == 0.0 && h.lag_spring == 0.0 &&
       !is_set(h.lag_frequency_per_rev)) {
-    fail("rotor.hub.lag", "true",
-         "a lag degree of freedom with rotor.hub.lag_hinge_over_R = 0 and no lag_spring or "
+    fail(kh + ".lag", "true",
+         "a lag degree of freedom with " + kh + ".lag_hinge_over_R = 0 and no lag_spring or "
          "lag_frequency_per_rev has no restoring moment (lag frequency 0: neutrally stable, the "
          "periodic solution is not unique); give a lag hinge offset, a lag spring or "
          "lag_frequency_per_rev, or set lag: false");
   }
   if (h.undersling_over_R != 0.0 && h.type != HubType::gimballed && h.type != HubType::teetering)
-    fail("rotor.hub.undersling_over_R", std::to_string(h.undersling_over_R),
-         "0 unless rotor.hub.type is gimballed or teetering (the blades below the pivot)");
+    fail(kh + ".undersling_over_R", std::to_string(h.undersling_over_R),
+         "0 unless " + kh + ".type is gimballed or teetering (the blades below the pivot)");
   if (h.control_damping > 0 && !is_set(h.control_stiffness))
-    fail("rotor.hub.control_damping", std::to_string(h.control_damping),
-         "a flexible control system: give rotor.hub.control_stiffness too");
+    fail(kh + ".control_damping", std::to_string(h.control_damping),
+         "a flexible control system: give " + kh + ".control_stiffness too");
 }
 
 void validate_structure(const BladeStructureInput& s, const std::string& k) {
@@ -102,12 +106,12 @@ void validate_structure(const BladeStructureInput& s, const std::string& k) {
   non_negative(s.structural_damping, k + ".structural_damping", "structural loss factor g");
 }
 
-void validate_blade(const Blade& b) {
-  const std::string k = "rotor.blade.";
+void validate_blade(const Blade& b, const std::string& kr) {
+  const std::string k = kr + ".blade.";
   finite(b.root_cutout_over_R, k + "root_cutout_over_R", "root cut-out as a fraction of R");
   if (!(b.root_cutout_over_R >= 0.0 && b.root_cutout_over_R < b.tip_loss)) {
     fail(k + "root_cutout_over_R", text(b.root_cutout_over_R),
-         "expected 0 <= value < rotor.blade.tip_loss (" + to_text(b.tip_loss) + ")");
+         "expected 0 <= value < " + k + "tip_loss (" + to_text(b.tip_loss) + ")");
   }
   if (b.twist_is_linear && !b.twist_deg.r_over_R.empty()) {
     fail(k + "twist_deg", "a table",
@@ -121,7 +125,7 @@ void validate_blade(const Blade& b) {
   // Airfoil stations.
   if (b.airfoils.empty() && b.section_model == SectionModel::table) {
     fail(k + "airfoils", "[]",
-         "required with rotor.blade.section_model table: at least one station {r_over_R: ..., "
+         "required with " + k + "section_model table: at least one station {r_over_R: ..., "
          "table: <built-in name or C81 file>}");
   }
   for (std::size_t i = 0; i < b.airfoils.size(); ++i) {
@@ -146,13 +150,13 @@ void validate_blade(const Blade& b) {
   if (has_lock == has_mass) {
     fail(k + "lock_number",
          has_lock ? text(b.lock_number) + " and a mass_per_length" : "(not given)",
-         "give exactly one of rotor.blade.lock_number or rotor.blade.mass_per_length (kg/m)");
+         "give exactly one of " + k + "lock_number or " + k + "mass_per_length (kg/m)");
   }
   validate_structure(b.structure, k + "structure");
   if (b.structure.given() && b.modes.torsion > 0 && b.structure.polar_inertia.empty())
     fail(k + "structure.polar_inertia", "(not given)",
-         "required for rotor.blade.modes.torsion = " + std::to_string(b.modes.torsion) +
-             " torsion modes: give it (kg m), or set rotor.blade.modes.torsion: 0");
+         "required for " + k + "modes.torsion = " + std::to_string(b.modes.torsion) +
+             " torsion modes: give it (kg m), or set " + k + "modes.torsion: 0");
   if (!b.modes.pitch_coupling.empty()) {
     if (static_cast<int>(b.modes.pitch_coupling.size()) != b.modes.bending)
       fail(k + "modes.pitch_coupling", std::to_string(b.modes.pitch_coupling.size()) + " values",
@@ -165,8 +169,17 @@ void validate_blade(const Blade& b) {
   }
 }
 
-void validate_rotor(const Rotor& r) {
-  if (r.name.empty()) fail("rotor.name", "''", "expected a non-empty name");
+void validate_installation(const Installation& in, const std::string& kr) {
+  const std::string k = kr + ".installation.position";
+  if (in.position.size() != 3)
+    fail(k, options::list_text(in.position),
+         "expected exactly 3 numbers [x, y, z] in m (body axes: x forward, y right, z down)");
+  for (std::size_t i = 0; i < in.position.size(); ++i)
+    finite(in.position[i], index_key(k, i), "hub position in m");
+}
+
+void validate_rotor(const Rotor& r, const std::string& kr) {
+  if (r.name.empty()) fail(kr + ".name", "''", "expected a non-empty name");
   const int speeds = int(is_set(r.tip_speed)) + int(is_set(r.rpm)) + int(is_set(r.omega));
   if (speeds != 1) {
     std::string given;
@@ -177,11 +190,13 @@ void validate_rotor(const Rotor& r) {
     add("tip_speed", r.tip_speed);
     add("rpm", r.rpm);
     add("omega", r.omega);
-    fail("rotor.tip_speed", speeds == 0 ? "(not given)" : given,
-         "give exactly one of rotor.tip_speed (m/s), rotor.rpm or rotor.omega (rad/s)");
+    fail(kr + ".tip_speed", speeds == 0 ? "(not given)" : given,
+         "give exactly one of " + kr + ".tip_speed (m/s), " + kr + ".rpm or " + kr +
+             ".omega (rad/s)");
   }
-  validate_hub(r.hub, r.blades);
-  validate_blade(r.blade);
+  validate_hub(r.hub, r.blades, kr);
+  validate_blade(r.blade, kr);
+  validate_installation(r.installation, kr);
 }
 
 double tip_speed_of(const Rotor& r) {
@@ -190,7 +205,7 @@ double tip_speed_of(const Rotor& r) {
   return r.rpm * 2.0 * std::numbers::pi / 60.0 * r.radius;
 }
 
-void validate_operating(const Operating& o, const Rotor& r) {
+void validate_operating(const Operating& o, const Rotor& r, const std::string& kr) {
   const std::string k = "operating.";
   const double vtip = tip_speed_of(r);
   if (is_set(o.speed)) {
@@ -201,7 +216,7 @@ void validate_operating(const Operating& o, const Rotor& r) {
     }
     if (!(o.speed / vtip < 3.0)) {
       fail(k + "speed", text(o.speed),
-           "expected speed / tip speed < 3 (tip speed " + to_text(vtip) + " m/s)");
+           "expected speed / tip speed < 3 (tip speed " + to_text(vtip) + " m/s of " + kr + ")");
     }
   }
   if (is_set(o.climb_speed)) {
@@ -213,7 +228,8 @@ void validate_operating(const Operating& o, const Rotor& r) {
     finite(o.climb_speed, k + "climb_speed", "climb speed in m/s");
     if (!(std::abs(o.climb_speed) / vtip < 3.0)) {
       fail(k + "climb_speed", text(o.climb_speed),
-           "expected |climb speed| / tip speed < 3 (tip speed " + to_text(vtip) + " m/s)");
+           "expected |climb speed| / tip speed < 3 (tip speed " + to_text(vtip) + " m/s of " +
+               kr + ")");
     }
   }
 }
@@ -278,7 +294,7 @@ void validate_free_wake(const Wake& w) {
   positive(w.general_update_deg, "inflow.wake.general_update_deg", "age interval in deg");
 }
 
-void validate_solution(const Solution& s, const Blade& b) {
+void validate_solution(const Solution& s, const Blade& b, const std::string& kr) {
   const std::string k = "solution.";
   const int max_harmonics = (s.azimuth_steps - 1) / 2;
   if (!(s.harmonics == -1 || (s.harmonics >= 1 && s.harmonics <= max_harmonics))) {
@@ -288,7 +304,7 @@ void validate_solution(const Solution& s, const Blade& b) {
   }
   if (b.tip_loss < 1.0) {
     int_range(s.tip_points, 1, 1000, k + "tip_points",
-              "Gauss points from B to the tip (rotor.blade.tip_loss < 1)");
+              "Gauss points from B to the tip (" + kr + ".blade.tip_loss < 1)");
   } else {
     int_range(s.tip_points, 0, 1000, k + "tip_points", "Gauss points from B to the tip");
   }
@@ -325,17 +341,43 @@ void validate_trim(const Trim& t) {
 
 }  // namespace
 
+std::vector<CaseRotor> case_rotors(const Case& c) {
+  std::vector<CaseRotor> out;
+  if (c.rotors.empty()) {
+    out.push_back({c.rotor, "rotor"});
+    return out;
+  }
+  for (std::size_t i = 0; i < c.rotors.size(); ++i)
+    out.push_back({c.rotors[i], index_key("rotors", i)});
+  return out;
+}
+
 void validate(const Case& c) {
+  // `rotor` or `rotors`: the loader knows which keys the file gives; a Case built in C++ with a
+  // rotor radius and a list of rotors gives both.
+  if (!c.rotors.empty() && is_set(c.rotor.radius))
+    fail("rotors", std::to_string(c.rotors.size()) + " rotor(s) and a rotor (rotor.radius " +
+                       text(c.rotor.radius) + ")",
+         "give exactly one of rotor (one rotor) or rotors (a list of rotors)");
+  const auto rotors = case_rotors(c);
   // Each section: its fields on their own (from the declarations), then the checks across keys.
+  // Every rotor passes the checks of `rotor`, with its own key path.
   options::validate_fields(c.environment, "environment.");
-  options::validate_fields(c.rotor, "rotor.");
-  validate_rotor(c.rotor);
+  for (const auto& [r, k] : rotors) {
+    options::validate_fields(r, k + ".");
+    validate_rotor(r, k);
+  }
+  for (std::size_t i = 1; i < c.rotors.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.rotors[i].name == c.rotors[j].name)
+        fail(index_key("rotors", i) + ".name", "'" + c.rotors[i].name + "'",
+             "each rotor's name once");
   options::validate_fields(c.operating, "operating.");
-  validate_operating(c.operating, c.rotor);
+  for (const auto& [r, k] : rotors) validate_operating(c.operating, r, k);
   options::validate_fields(c.inflow, "inflow.");
   validate_two_stage(c.inflow.wake);
   options::validate_fields(c.solution, "solution.");
-  validate_solution(c.solution, c.rotor.blade);
+  for (const auto& [r, k] : rotors) validate_solution(c.solution, r.blade, k);
   options::validate_fields(c.trim, "trim.");
   validate_trim(c.trim);
   options::validate_fields(c.controls, "controls.");
@@ -348,12 +390,14 @@ void validate(const Case& c) {
     fail("inflow.wake.azimuth_step_deg", text(c.inflow.wake.azimuth_step_deg), s.str());
   }
   if (c.inflow.model == InflowModel::free_wake) validate_free_wake(c.inflow.wake);
-  if ((c.inflow.model == InflowModel::prescribed_wake ||
-       c.inflow.model == InflowModel::free_wake) &&
-      c.solution.azimuth_steps % c.rotor.blades != 0) {
-    fail("solution.azimuth_steps", std::to_string(c.solution.azimuth_steps),
-         "the vortex wake needs a multiple of the number of blades (" +
-             std::to_string(c.rotor.blades) + ") so that every blade sits on an azimuth point");
+  for (const auto& [r, k] : rotors) {
+    if ((c.inflow.model == InflowModel::prescribed_wake ||
+         c.inflow.model == InflowModel::free_wake) &&
+        c.solution.azimuth_steps % r.blades != 0) {
+      fail("solution.azimuth_steps", std::to_string(c.solution.azimuth_steps),
+           "the vortex wake needs a multiple of the number of blades (" + k + ".blades = " +
+               std::to_string(r.blades) + ") so that every blade sits on an azimuth point");
+    }
   }
 }
 

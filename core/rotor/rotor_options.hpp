@@ -100,6 +100,15 @@ struct BladeOptions {
   structure::ModesOptions modes;
 };
 
+// Where a rotor sits on the aircraft (case key rotor.installation; every rotor of `rotors` has
+// one). Body axes: x forward, y right, z down, origin at the aircraft's reference point.
+struct InstallationOptions {
+  std::vector<double> position = {0.0, 0.0, 0.0};  // m: hub x, y, z
+  double shaft_tilt_deg = 0.0;   // aft tilt of the shaft from the body -z axis
+  double shaft_cant_deg = 0.0;   // lateral tilt of the shaft, to the right
+  double speed_ratio = 1.0;      // rotor speed / the aircraft's reference rotor speed
+};
+
 struct RotorOptions {
   std::string name = "rotor";
   int blades = 4;
@@ -110,6 +119,7 @@ struct RotorOptions {
   double omega = unset;             // rad/s
   HubOptions hub;
   BladeOptions blade;
+  InstallationOptions installation;
 };
 
 template <class V>
@@ -262,6 +272,28 @@ void visit_fields(BladeOptions& o, V& v) {
 }
 
 template <class V>
+void visit_fields(InstallationOptions& o, V& v) {
+  v.number_list("position", o.position,
+                {.unit = "m", .doc = "hub position [x, y, z] in body axes in m",
+                 .cross = "exactly 3 finite numbers",
+                 .note = "x forward, y right, z down from the aircraft's reference point; the "
+                         "analysis divides by the first rotor's radius (the aircraft's reference "
+                         "length)"});
+  v.number("shaft_tilt_deg", o.shaft_tilt_deg,
+           {.unit = "deg", .min = -90, .max = 90, .doc = "aft tilt of the shaft in degrees",
+            .note = "from the body z axis (up), positive aft (rotor disc tilted back)"});
+  v.number("shaft_cant_deg", o.shaft_cant_deg,
+           {.unit = "deg", .min = -90, .max = 90, .doc = "lateral cant of the shaft in degrees",
+            .note = "positive to the right"});
+  v.number("speed_ratio", o.speed_ratio,
+           {.min = 0, .min_open = true,
+            .doc = "rotor speed / the aircraft's reference rotor speed",
+            .note = "the rotor's own `tip_speed`, `rpm` or `omega` give its speed in the "
+                    "analysis today; the aircraft model (free-flight trim) will scale the "
+                    "reference rotor speed by this ratio"});
+}
+
+template <class V>
 void visit_fields(RotorOptions& o, V& v) {
   v.exactly_one_of({"tip_speed", "rpm", "omega"});
   v.text("name", o.name, {.doc = "rotor name", .cross = "non-empty"});
@@ -284,6 +316,10 @@ void visit_fields(RotorOptions& o, V& v) {
             .doc = "rotor speed in rad/s"});
   v.section("hub", o.hub, {.contract = true, .doc = "the rotor hub"});
   v.section("blade", o.blade, {.required = true, .contract = true, .doc = "the blade"});
+  v.section("installation", o.installation,
+            {.doc = "where the rotor sits on the aircraft (body axes)",
+             .note = "a wind-tunnel case's rotor is at the origin (the defaults); its shaft angle "
+                     "to the wind is `operating.shaft_angle_deg`"});
 }
 
 }  // namespace rotorcraft::rotor

@@ -74,7 +74,9 @@ void bind_io(py::module_& m) {
                                     "Elastic blade section table (case 'rotor.blade.structure').");
   bind_options<ModesInput>(m, "ModesInput", "Elastic blade modes (case 'rotor.blade.modes').");
   bind_options<Blade>(m, "Blade", "Blade (case 'rotor.blade').");
-  bind_options<Rotor>(m, "Rotor", "Rotor (case 'rotor').");
+  bind_options<Installation>(m, "Installation",
+                             "Where a rotor sits on the aircraft (case 'rotor.installation').");
+  bind_options<Rotor>(m, "Rotor", "Rotor (case 'rotor', or an element of 'rotors').");
   bind_options<Operating>(m, "Operating", "Flight condition (case 'operating').");
   bind_options<Wake>(m, "Wake", "Vortex wake (case 'inflow.wake').");
   bind_options<Inflow>(m, "Inflow", "Inflow model (case 'inflow').");

@@ -55,6 +55,11 @@ class OptionsBinder {
   void special(const char* key, F& x, const options::Spec& s) { field(key, x, s); }
   template <class S>
   void section(const char* key, S& x, const options::Spec& s) { field(key, x, s); }
+  // A Python list of the bound element struct (copies: assign the whole list to change it).
+  template <class S>
+  void section_list(const char* key, std::vector<S>& x, const options::Spec& s) {
+    field(key, x, s);
+  }
   template <class F>
   void subsection(const char*, const options::Spec&, F&& declare) { declare(*this); }
   void unavailable(const char*, const char*, const options::Spec&) {}
@@ -156,6 +161,21 @@ class SchemaBuilder {
     SchemaBuilder inner;
     visit_fields(x, inner);
     add(inner.as_section(key, key, s));
+  }
+  // kind section_list: the element's fields and groups, its Python class (element_class) and the
+  // element key each element gives once (unique; "" for none).
+  template <class S>
+  void section_list(const char* key, std::vector<S>& x, const options::Spec& s) {
+    S element{};
+    SchemaBuilder inner;
+    visit_fields(element, inner);
+    py::dict d = inner.as_section(key, key, s);
+    d["kind"] = "section_list";
+    d["default"] = py::list();
+    d["element_class"] = py::type::of<S>().attr("__name__");
+    d["unique"] = s.unique;
+    static_cast<void>(x);
+    add(d);
   }
   template <class F>
   void subsection(const char* key, const options::Spec& s, F&& declare) {

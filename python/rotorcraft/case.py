@@ -81,7 +81,8 @@ class _Context:
 
     base_dir: Path
     tables: dict[str, tuple[Any, str | None]] = field(default_factory=dict)  # name -> table, file
-    resolved_files: dict[int, str] = field(default_factory=dict)  # airfoil index -> abs path
+    # key path of an airfoil station's table ("rotors[1].blade.airfoils[0].table") -> abs path
+    resolved_files: dict[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -333,6 +334,9 @@ class Section(Node):
                 )
         for key, node in self.fields.items():
             if node.required and value.get(key) is None:
+                group = next((g for g in self.groups if key in g.keys), None)
+                if group and any(value.get(k) is not None for k in group.keys):
+                    continue  # required unless another key of its group is given
                 what = node.described()
                 raise _error(_join(path, key), None, f"required: {what}", shown="nothing (missing)")
         return value
@@ -349,6 +353,44 @@ class Section(Node):
         for key, node in self.fields.items():
             if key in mapping:
                 node.apply(target, key, mapping[key], _join(path, key), ctx)
+
+
+@dataclass(frozen=True)
+class SectionList(Node):
+    """A list of sections (`rotors`): each element a mapping checked and filled like `element`
+    into a new ``_core.<element_class>``; `unique` names the key every element gives, each value
+    once (the C++ validation checks that the values differ)."""
+
+    element: Section = field(default_factory=Section)
+    element_class: str = ""
+    unique: str = ""
+
+    def expected(self) -> str:
+        return f"a list of mappings with keys {', '.join(self.element.fields)}"
+
+    def apply(self, obj: Any, key: str, value: Any, path: str, ctx: _Context) -> None:
+        if value is None:  # `rotors:` with nothing below it: not given
+            return
+        super().apply(obj, key, value, path, ctx)
+
+    def convert(self, value: Any, path: str, ctx: _Context) -> list[Any]:
+        if not isinstance(value, list) or not value:
+            raise self._type_error(value, path)
+        out = []
+        for i, item in enumerate(value):
+            sub = _join(path, i)
+            if self.unique and isinstance(item, Mapping) and item.get(self.unique) is None:
+                node = self.element.fields[self.unique]
+                raise _error(
+                    _join(sub, self.unique),
+                    None,
+                    f"required: {node.described()}, each one once in {path}",
+                    shown="nothing (missing)",
+                )
+            target = getattr(_core, self.element_class)()
+            self.element.fill(target, item, sub, ctx)
+            out.append(target)
+        return out
 
 
 @dataclass(frozen=True)
@@ -386,17 +428,17 @@ class Airfoils(Node):
             )
             name = String().convert(item["table"], _join(sub, "table"), ctx)
             station.table_name = name
-            station.table = _resolve_table(name, _join(sub, "table"), i, ctx)
+            station.table = _resolve_table(name, _join(sub, "table"), ctx)
             stations.append(station)
         return stations
 
 
-def _resolve_table(name: str, path: str, index: int, ctx: _Context) -> Any:
+def _resolve_table(name: str, path: str, ctx: _Context) -> Any:
     """A built-in table by name, else a C81 file (relative to the case file's folder)."""
     if name in ctx.tables:
         table, file_name = ctx.tables[name]
         if file_name is not None:
-            ctx.resolved_files[index] = file_name
+            ctx.resolved_files[path] = file_name
         return table
     builtin_error = ""
     try:
@@ -424,7 +466,7 @@ def _resolve_table(name: str, path: str, index: int, ctx: _Context) -> Any:
     except OSError as exc:
         raise _error(path, name, f"could not read the C81 file {str(file)!r}: {exc}") from None
     ctx.tables[name] = (table, str(file))
-    ctx.resolved_files[index] = str(file)
+    ctx.resolved_files[path] = str(file)
     return table
 
 
@@ -529,6 +571,13 @@ def _node(entry: Mapping[str, Any]) -> Node:
         return Number(**common, range=_range_text(entry))
     if kind == "section":
         return _section(entry, common)
+    if kind == "section_list":
+        return SectionList(
+            **common,
+            element=_section(entry, {}),
+            element_class=entry["element_class"],
+            unique=entry["unique"],
+        )
     simple = {
         "integer": Integer,
         "boolean": Boolean,
@@ -694,6 +743,13 @@ def _schema_child(node: Node, seg: str | int, path: str, dotted: str, value: Any
                 dotted, value, f"{path} is a list: give a station index, e.g. {path}.0.table"
             )
         return node.station
+    if isinstance(node, SectionList):
+        if not isinstance(seg, int):
+            first = next(iter(node.element.fields), "name")
+            raise _error(
+                dotted, value, f"{path} is a list: give an element index, e.g. {path}.0.{first}"
+            )
+        return node.element
     if isinstance(node, Table):
         if seg not in Table.KEYS:
             raise _error(
@@ -745,6 +801,8 @@ def apply_overrides(data: dict, overrides: Mapping[str, Any]) -> dict:
         path = ""
         for seg in segments[:-1]:
             nxt = target.get(seg) if isinstance(target, dict) else None
+            if isinstance(seg, int) and not isinstance(target, list):
+                raise _error(dotted, value, f"{path} is not a list in the case: set {path} itself")
             if isinstance(target, list):
                 if not isinstance(seg, int) or seg >= len(target):
                     raise _error(dotted, value, f"{path} has {len(target)} entries")
@@ -812,8 +870,12 @@ class Case:
         except ValueError as exc:
             message = str(exc)
             raise CaseError(message, message.split(":", 1)[0]) from None
-        for index, file in ctx.resolved_files.items():
-            self.data["rotor"]["blade"]["airfoils"][index]["table"] = file
+        for key_path, file in ctx.resolved_files.items():
+            *parents, last = _split_path(key_path)
+            node: Any = self.data
+            for seg in parents:
+                node = node[seg]
+            node[last] = file
         return core
 
     def with_overrides(self, overrides: Mapping[str, Any]) -> Case:

@@ -2,7 +2,8 @@
 
 The hand-written prose lives in ``docs/case-format.template.md``; each line
 ``<!-- keys: rotor.hub -->`` in it becomes the table of that section's keys (``<!-- keys: -->``:
-the top level), and ``<!-- groups: rotor -->`` the sentence naming its key groups.
+the top level), and ``<!-- groups: rotor -->`` the sentence naming its key groups. The keys of
+the elements of a list of sections are at ``<key>[]`` (``<!-- keys: rotors[] -->``).
 
 Regenerate the doc from the repository root with::
 
@@ -23,7 +24,7 @@ from . import _core
 
 TEMPLATE = Path("docs") / "case-format.template.md"
 COMMAND = "python -m rotorcraft.case_doc > docs/case-format.md"
-_PLACEHOLDER = re.compile(r"^<!-- (keys|groups): ?([\w.]*) -->$")
+_PLACEHOLDER = re.compile(r"^<!-- (keys|groups): ?([\w.\[\]]*) -->$")
 
 _KINDS = {
     "number": "number",
@@ -34,6 +35,7 @@ _KINDS = {
     "table": "number or table",
     "number_list": "list of numbers",
     "section": "section",
+    "section_list": "list of sections",
     "airfoils": "list of `{r_over_R, table}`",
     "trim_targets": "mapping target: value",
     "trim_variables": "list of names",
@@ -55,7 +57,7 @@ def _number(x: float) -> str:
 
 def _default(entry: Mapping[str, Any]) -> str:
     value = entry["default"]
-    if entry["kind"] in ("section", "unavailable"):
+    if entry["kind"] in ("section", "section_list", "unavailable"):
         return "required" if entry["required"] else ""
     if entry["required"]:
         return "required"
@@ -117,6 +119,9 @@ def _meaning(entry: Mapping[str, Any], path: str) -> str:
         text = f"{text}; {entry['note']}" if text else entry["note"]
     if entry["kind"] == "section" and entry["attr"] is not None:
         text += f" (`{path}`, below)"
+    if entry["kind"] == "section_list":
+        unique = f", each with its `{entry['unique']}`" if entry["unique"] else ""
+        text += f" (each element{unique}: `{path}[]`, below)"
     return text
 
 
@@ -145,7 +150,13 @@ def _rows(section: Mapping[str, Any], path: str, prefix: str = "") -> list[str]:
 def _find(schema: Mapping[str, Any], path: str) -> Mapping[str, Any]:
     node = schema
     for part in filter(None, path.split(".")):
-        matches = [f for f in node["fields"] if f["key"] == part and "fields" in f]
+        key = part.removesuffix("[]")
+        is_list = part.endswith("[]")
+        matches = [
+            f
+            for f in node["fields"]
+            if f["key"] == key and "fields" in f and (f["kind"] == "section_list") == is_list
+        ]
         if not matches:
             raise KeyError(f"{TEMPLATE}: no section {path!r} in _core.schema()")
         node = matches[0]

@@ -412,16 +412,7 @@ def test_free_flight_trim_is_not_available_yet(base):
     assert "wind_tunnel" in message
 
 
-@pytest.mark.parametrize(
-    "path, value",
-    [
-        ("rotors", [{"name": "main"}]),
-    ],
-)
-def test_recognised_keys_not_available_yet(base, path, value):
-    message = error_of(with_key(base, path, value))
-    assert message.startswith(f"{path}: got ")
-    assert "not available yet" in message
+# `rotors` (several rotors) is a key now: tests/python/test_case_rotors.py.
 
 
 # C++ validation at load time (case_validate.cpp) -----------------------------------------------
