@@ -281,7 +281,7 @@ void visit_fields(InstallationOptions& o, V& v) {
                          "length)"});
   v.number("shaft_tilt_deg", o.shaft_tilt_deg,
            {.unit = "deg", .min = -90, .max = 90, .doc = "aft tilt of the shaft in degrees",
-            .note = "from the body z axis (up), positive aft (rotor disc tilted back)"});
+            .note = "from the body's upward axis (-z), positive aft (the disc tilted back)"});
   v.number("shaft_cant_deg", o.shaft_cant_deg,
            {.unit = "deg", .min = -90, .max = 90, .doc = "lateral cant of the shaft in degrees",
             .note = "positive to the right"});

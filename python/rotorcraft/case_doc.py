@@ -120,8 +120,7 @@ def _meaning(entry: Mapping[str, Any], path: str) -> str:
     if entry["kind"] == "section" and entry["attr"] is not None:
         text += f" (`{path}`, below)"
     if entry["kind"] == "section_list":
-        unique = f", each with its `{entry['unique']}`" if entry["unique"] else ""
-        text += f" (each element{unique}: `{path}[]`, below)"
+        text += f" (its elements: `{path}[]`, below)"
     return text
 
 

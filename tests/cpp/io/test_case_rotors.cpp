@@ -9,7 +9,7 @@
 
 #include "base/error.hpp"
 #include "core/io/case_models.hpp"
-#include "support/cases.hpp"
+#include "tests/cpp/support/cases.hpp"
 
 namespace rotorcraft {
 namespace {
