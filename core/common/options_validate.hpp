@@ -86,6 +86,13 @@ class FieldValidator {
     FieldValidator v(prefix_ + key + ".");
     visit_fields(sub, v);
   }
+  template <class S>
+  void section_list(const char* key, std::vector<S>& list, const Spec&) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      FieldValidator v(index_key(prefix_ + key, i) + ".");
+      visit_fields(list[i], v);
+    }
+  }
   template <class F>
   void subsection(const char* key, const Spec&, F&& declare) {
     FieldValidator v(prefix_ + key + ".");

@@ -4,6 +4,7 @@
 // problem. SI units and degrees are converted here and nowhere else; the solvers never see the
 // case. The case is validated once per translation, and the blade modes are computed once per
 // collective (the follow-trim passes reuse them).
+#include <string>
 #include <vector>
 
 #include "core/common/interrupt.hpp"
@@ -15,7 +16,8 @@
 namespace rotorcraft::io {
 
 struct CaseModels {
-  // The rotors of the case with their installation (today one: the case's `rotor`).
+  // The rotors of the case with their installation, in order: one for `rotor`, one per element
+  // of `rotors`. Positions are / the first rotor's radius (the aircraft's reference length).
   std::vector<solvers::RotorProblem> rotors;
   solvers::WindTunnelTrim trim;  // no targets: fixed controls
 };
@@ -29,12 +31,14 @@ rotor::RotorModel build_rotor_model(const Case& c);
 rotor::RotorModel rotor_model(const Case& c);
 
 // With a structural section table, the rigid-blade inertia (flap inertia, Lock number) comes from
-// its mass column; a rotor.blade.lock_number or mass_per_length given as well must agree with it
+// its mass column; a <key>.blade.lock_number or mass_per_length given as well must agree with it
 // (flap inertia and blade mass within 1e-6 relative). Throws InputError naming the key. Part of
 // validate().
-void check_blade_inertia(const Case& c);
+void check_blade_inertia(const Rotor& r, const Environment& environment,
+                         const std::string& key);  // key: "rotor", "rotors[1]"
 
-// Translate and solve: fixed controls (trim = false) or trimmed as the case says.
+// Translate and solve: fixed controls (trim = false) or trimmed as the case says. One rotor
+// only: several rotors throw InputError naming `rotors` (the aircraft model is not available).
 solvers::RotorSolution solve_case(const Case& c, bool trim, const Monitor& monitor = {});
 
 }  // namespace rotorcraft::io

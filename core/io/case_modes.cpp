@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "base/error.hpp"
 
@@ -87,6 +88,8 @@ structure::TorsionModeOptions torsion_options(const Case& c) {
 }
 
 CaseModes case_modes(const Case& c, double rotor_speed, double collective) {
+  require(c.rotors.empty(), "rotors", std::to_string(c.rotors.size()) + " rotors",
+          "the blade modes are those of the case's one rotor: give it under `rotor`");
   CaseModes out;
   out.rotor_speed = std::isnan(rotor_speed) ? case_rotor_speed(c) : rotor_speed;
   const auto& mi = c.rotor.blade.modes;

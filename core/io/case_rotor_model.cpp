@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "base/error.hpp"
 #include "core/io/case_models.hpp"
@@ -39,13 +40,12 @@ void mass_integrals(const RadialTable& m_per_length, double scale, double e, rot
   }
 }
 
-double mean_chord_over_R(const Case& c) {
+double mean_chord_over_R(const Rotor& r) {
   // Mean chord over the whole radius (the seed's c_m, sigma = N c_m / (pi R)).
   const auto q = numerics::gauss_legendre(24, 0.0, 1.0);
   double s = 0;
-  for (std::size_t i = 0; i < q.nodes.size(); ++i)
-    s += q.weights[i] * c.rotor.blade.chord(q.nodes[i]);
-  return s / c.rotor.radius;
+  for (std::size_t i = 0; i < q.nodes.size(); ++i) s += q.weights[i] * r.blade.chord(q.nodes[i]);
+  return s / r.radius;
 }
 
 // Uniform blade from the hinge to the tip with the given inertia about the hinge.
@@ -87,7 +87,7 @@ rotor::RotorModel rotor_model(const Case& c) {
   m.linear_lift_slope = bl.linear_lift_slope;
   m.linear_drag = bl.linear_drag;
 
-  m.c_mean = mean_chord_over_R(c);
+  m.c_mean = mean_chord_over_R(c.rotor);
   m.sigma = m.blades * m.c_mean / std::numbers::pi;
 
   // Airfoil stations.
@@ -200,32 +200,33 @@ rotor::RotorModel rotor_model(const Case& c) {
   return m;
 }
 
-void check_blade_inertia(const Case& c) {
-  const Blade& bl = c.rotor.blade;
+void check_blade_inertia(const Rotor& r, const Environment& environment,
+                         const std::string& key) {
+  const Blade& bl = r.blade;
   const bool has_lock = is_set(bl.lock_number), has_mass = table_given(bl.mass_per_length);
   if (!bl.structure.given() || (!has_lock && !has_mass)) return;
-  const double rho_R2 = c.environment.density * c.rotor.radius * c.rotor.radius;
-  const bool at_center =
-      c.rotor.hub.type == HubType::gimballed || c.rotor.hub.type == HubType::teetering;
-  const double e = at_center ? 0.0 : c.rotor.hub.flap_hinge_over_R;
+  const double rho_R2 = environment.density * r.radius * r.radius;
+  const bool at_center = r.hub.type == HubType::gimballed || r.hub.type == HubType::teetering;
+  const double e = at_center ? 0.0 : r.hub.flap_hinge_over_R;
   rotor::HingeDof table, given;
   mass_integrals(RadialTable{bl.structure.r_over_R, bl.structure.mass_per_length}, 1.0 / rho_R2,
                  e, table);
-  const double lock_of_table = bl.lock_lift_slope * mean_chord_over_R(c) / table.inertia;
+  const double lock_of_table = bl.lock_lift_slope * mean_chord_over_R(r) / table.inertia;
   auto differ = [](double a, double b) { return !(std::abs(a - b) <= 1e-6 * std::abs(b)); };
+  const std::string k = key + ".blade.";
   if (has_lock) {
-    require(!differ(bl.lock_number, lock_of_table), "rotor.blade.lock_number", bl.lock_number,
-            "with rotor.blade.structure the blade inertia comes from its mass_per_length (Lock "
+    require(!differ(bl.lock_number, lock_of_table), k + "lock_number", bl.lock_number,
+            "with " + k + "structure the blade inertia comes from its mass_per_length (Lock "
             "number " + to_text(lock_of_table) + "): leave lock_number out, or give that value");
     return;
   }
   mass_integrals(bl.mass_per_length, 1.0 / rho_R2, e, given);
   require(!differ(given.inertia, table.inertia) && !differ(given.mass, table.mass),
-          "rotor.blade.mass_per_length", "a different mass distribution",
-          "with rotor.blade.structure the blade inertia comes from its mass_per_length (flap "
-          "inertia " + to_text(table.inertia * rho_R2 * std::pow(c.rotor.radius, 3)) +
-              " kg m^2, mass " + to_text(table.mass * rho_R2 * c.rotor.radius) +
-              " kg): leave rotor.blade.mass_per_length out, or give the same distribution");
+          k + "mass_per_length", "a different mass distribution",
+          "with " + k + "structure the blade inertia comes from its mass_per_length (flap "
+          "inertia " + to_text(table.inertia * rho_R2 * std::pow(r.radius, 3)) +
+              " kg m^2, mass " + to_text(table.mass * rho_R2 * r.radius) +
+              " kg): leave " + k + "mass_per_length out, or give the same distribution");
 }
 
 rotor::RotorModel build_rotor_model(const Case& c) {
