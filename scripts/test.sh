@@ -4,9 +4,9 @@
 # benchmarks so that they keep compiling. Fails loudly on the first error.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Layering first (seconds, no build): no include may point up a layer (ARCHITECTURE.md).
-python3 scripts/check_layers.py
 ROTORCRAFT_EXTRAS="[test]" bash scripts/setup.sh
+# Layering before the build (seconds): no include may point up a layer (docs/architecture.md).
+.venv/bin/python scripts/check_layers.py --strict
 
 jobs=$(nproc)
 cmake -S . -B build/cpp -DCMAKE_BUILD_TYPE=Release -DROTORCRAFT_BUILD_TESTS=ON \
