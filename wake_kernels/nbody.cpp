@@ -46,6 +46,11 @@ void require_array(const StridedArray& a, std::size_t n, const char* where, cons
 
 void require_finite(const StridedArray& a, std::size_t n, const char* where, const char* name,
                     const char* what) {
+  // One pass without branches on the common path (a NaN or infinity makes the sum non-finite);
+  // the element is looked up only on failure.
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += a[i] * 0.0;
+  if (std::isfinite(sum)) return;
   for (std::size_t i = 0; i < n; ++i) {
     const double v = a[i];
     if (!std::isfinite(v)) {
@@ -120,17 +125,6 @@ void validate_geometry(const PointsView& t, const SegmentsView& s, const char* w
       require_finite(s.gamma_b, s.n, where, "segments.gamma_b", "circulations");
     }
   }
-}
-
-void make_record(double* rec, const SegmentsView& s, std::size_t j, bool with_gamma) {
-  constexpr double inv4pi = 0.25 / std::numbers::pi;
-  double ga = 0.0, gb = 0.0;
-  if (with_gamma) {
-    ga = s.gamma_a[j] * inv4pi;
-    gb = (s.gamma_b.data != nullptr ? s.gamma_b[j] : s.gamma_a[j]) * inv4pi;
-  }
-  segment_record(rec, s.ax[j], s.ay[j], s.az[j], s.bx[j], s.by[j], s.bz[j], ga, gb,
-                 s.core_radius[j]);
 }
 
 std::vector<double> make_records(const SegmentsView& s, bool with_gamma) {

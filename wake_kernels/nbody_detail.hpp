@@ -3,6 +3,7 @@
 // shared by nbody.cpp and influence.cpp.
 #include <cstddef>
 #include <cstring>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,18 @@ void validate_geometry(const PointsView& t, const SegmentsView& s, const char* w
 // (4 pi) at each end (gb = ga for constant strength; both 0 without circulations). Allocated
 // once per call, outside the loops.
 std::vector<double> make_records(const SegmentsView& s, bool with_gamma);
-// Record of segment j into rec (kRecord doubles), as make_records.
-void make_record(double* rec, const SegmentsView& s, std::size_t j, bool with_gamma);
+// Record of segment j into rec (kRecord doubles), as make_records. Inline: make_records' loop
+// over every segment of every call must not pay a call per segment (5 % of a wake trim).
+inline void make_record(double* rec, const SegmentsView& s, std::size_t j, bool with_gamma) {
+  constexpr double inv4pi = 0.25 / std::numbers::pi;
+  double ga = 0.0, gb = 0.0;
+  if (with_gamma) {
+    ga = s.gamma_a[j] * inv4pi;
+    gb = (s.gamma_b.data != nullptr ? s.gamma_b[j] : s.gamma_a[j]) * inv4pi;
+  }
+  segment_record(rec, s.ax[j], s.ay[j], s.az[j], s.bx[j], s.by[j], s.bz[j], ga, gb,
+                 s.core_radius[j]);
+}
 
 // Splits x into float high and low parts: x ~ hi + lo to ~2^-48 |x|. The empty asm hides hi
 // from the optimiser: GCC 12 (-O2, SLP vectoriser) folds x - double(float(x)) to 0 otherwise.

@@ -105,7 +105,10 @@ def table(before_path: str, out_path: str) -> None:
     before = json.loads(Path(before_path).read_text())
     lines = ["# Summaries before and after the architecture change", "",
              "Written by `python tests/python/regression_cases.py --table`; before: "
-             "tests/data/regression/summaries_before.json (main at 235ab31).", "",
+             "tests/data/regression/summaries_before.json (main at 235ab31). Every other value is "
+             "bitwise equal; the hingeless_blade change is its Lock number alone, now from the "
+             "structural table instead of a disagreeing rigid-blade mass (intended; "
+             "test_regression_summaries.py checks it in closed form).", "",
              "| case | " + " | ".join(f"{k} before / after" for k in TABLE_KEYS)
              + " | max rel. change (all keys) |",
              "|---" * (len(TABLE_KEYS) + 2) + "|"]
