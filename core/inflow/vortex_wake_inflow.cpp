@@ -28,7 +28,6 @@ struct SecantUpdate {
   }
 };
 
-MomentumSettings uniform_first_stage(const InflowSettings& s) { return s.momentum; }
 }  // namespace
 
 int lifting_points(const rotor::RotorModel& m) {
@@ -38,7 +37,7 @@ int lifting_points(const rotor::RotorModel& m) {
 }
 
 VortexWakeInflow::VortexWakeInflow(const InflowSettings& settings, bool free_geometry)
-    : settings_(settings), first_stage_(uniform_first_stage(settings)),
+    : settings_(settings), first_stage_(settings.momentum),
       free_geometry_(free_geometry) {}
 
 wake::PrescribedConstants VortexWakeInflow::tip_constants(const rotor::RotorModel& m, double CT,

@@ -14,8 +14,10 @@
 namespace rotorcraft::io {
 namespace {
 
-bool table_given(const RadialTable& t) {
-  return !(t.r_over_R.empty() && t.value.size() == 1 && !is_set(t.value.front()));
+// Offset / R of the flap root: the hinge, or the centre for a gimballed or teetering hub.
+double flap_root(const Hub& hub) {
+  const bool at_center = hub.type == HubType::gimballed || hub.type == HubType::teetering;
+  return at_center ? 0.0 : hub.flap_hinge_over_R;
 }
 
 constexpr double deg = std::numbers::pi / 180.0;
@@ -139,9 +141,7 @@ rotor::RotorModel rotor_model(const Case& c) {
   const double rho_R5 = rho_R2 * std::pow(ro.radius, 3);     // inertia unit
   const Hub& hub = ro.hub;
   const RadialTable structure_mass{bl.structure.r_over_R, bl.structure.mass_per_length};
-  const bool hinged_at_center =
-      hub.type == HubType::gimballed || hub.type == HubType::teetering;
-  m.flap.e = hinged_at_center ? 0.0 : hub.flap_hinge_over_R;
+  m.flap.e = flap_root(hub);
   m.lag.e = hub.lag_hinge_over_R;
   if (is_set(bl.lock_number)) {
     m.lock_number = bl.lock_number;
@@ -155,7 +155,7 @@ rotor::RotorModel rotor_model(const Case& c) {
     m.lag.inertia = mpl * l * l * l / 3.0;
   } else {
     // The mass per length given for the rigid blade, or the structural section table's.
-    const RadialTable& mass = bl.structure.given() && !table_given(bl.mass_per_length)
+    const RadialTable& mass = bl.structure.given() && !bl.mass_per_length.given()
                                   ? structure_mass
                                   : bl.mass_per_length;
     mass_integrals(mass, 1.0 / rho_R2, m.flap.e, m.flap);
@@ -203,11 +203,10 @@ rotor::RotorModel rotor_model(const Case& c) {
 void check_blade_inertia(const Rotor& r, const Environment& environment,
                          const std::string& key) {
   const Blade& bl = r.blade;
-  const bool has_lock = is_set(bl.lock_number), has_mass = table_given(bl.mass_per_length);
+  const bool has_lock = is_set(bl.lock_number), has_mass = bl.mass_per_length.given();
   if (!bl.structure.given() || (!has_lock && !has_mass)) return;
   const double rho_R2 = environment.density * r.radius * r.radius;
-  const bool at_center = r.hub.type == HubType::gimballed || r.hub.type == HubType::teetering;
-  const double e = at_center ? 0.0 : r.hub.flap_hinge_over_R;
+  const double e = flap_root(r.hub);
   rotor::HingeDof table, given;
   mass_integrals(RadialTable{bl.structure.r_over_R, bl.structure.mass_per_length}, 1.0 / rho_R2,
                  e, table);
