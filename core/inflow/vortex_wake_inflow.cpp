@@ -30,6 +30,27 @@ struct SecantUpdate {
 
 }  // namespace
 
+// The loading sheet's ring weights (LatticeOptions::sheet_shape) from the bound circulation of
+// the present solution at the lifting points, one row per azimuth.
+std::vector<double> loading_sheet_shape(const RotorCoupling& rotor, const wake::LatticeOptions& o) {
+  const auto& m = rotor.model();
+  std::vector<aero::SectionLoads> sec(m.points.size());
+  std::vector<rotor::SectionVelocity> vel(m.points.size());
+  std::vector<double> r, gamma, shape;
+  for (int j = 0; j < rotor.azimuth_steps(); ++j) {
+    rotor.sections(j, sec, &vel);
+    r.clear();
+    gamma.clear();
+    for (std::size_t i = 0; i < sec.size(); ++i) {
+      if (!m.points[i].lifting) continue;
+      r.push_back(m.points[i].r);
+      gamma.push_back(0.5 * std::hypot(vel[i].u_T, vel[i].u_P) * m.points[i].chord * sec[i].cl);
+    }
+    wake::append_loading_sheet_shape(o, r, gamma, shape);
+  }
+  return shape;
+}
+
 int lifting_points(const rotor::RotorModel& m) {
   int M = 0;
   for (const auto& p : m.points) M += p.lifting ? 1 : 0;
@@ -123,6 +144,13 @@ std::shared_ptr<const WakeInfluence> VortexWakeInflow::build_wake(
   o.f_ru = w.options.f_ru;
   o.r_root = m.root_cutout;
   const bool axial_flight = std::hypot(f.mu_x, f.mu_y) < 0.01;
+  // The inboard sheet's circulation (wake_options.hpp InboardSheet): in edgewise flight the
+  // linear sheet's nested skewed cylinders of opposite sign cancel the longitudinal inflow
+  // gradient inboard, which the loading sheet keeps (docs/theory/wake-fidelity.md).
+  const auto sheet = w.options.inboard_sheet;
+  if (sheet == wake::InboardSheet::loading ||
+      (sheet == wake::InboardSheet::automatic && !axial_flight))
+    o.sheet_shape = loading_sheet_shape(rotor, o);
   switch (w.options.far_wake) {
     case wake::FarWake::automatic:
       o.far_model = axial_flight ? wake::FarModel::cylinder : wake::FarModel::helix;

@@ -65,4 +65,8 @@ class VortexWakeInflow : public InflowModel {
 
 int lifting_points(const rotor::RotorModel& m);
 
+// The loading sheet's ring weights (wake::LatticeOptions::sheet_shape) from the bound
+// circulation of the present solution at the lifting points, one row per azimuth.
+std::vector<double> loading_sheet_shape(const RotorCoupling& rotor, const wake::LatticeOptions& o);
+
 }  // namespace rotorcraft::inflow

@@ -43,6 +43,7 @@ using ModesInput = structure::ModesOptions;
 using InflowModel = inflow::InflowModelKind;
 using Inflow = inflow::InflowOptions;
 using wake::FarWake;
+using wake::InboardSheet;
 using wake::FreeWakeSolver;
 using wake::WakeGeometry;
 using Wake = wake::WakeOptions;

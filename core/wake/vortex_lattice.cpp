@@ -1,6 +1,7 @@
 #include "core/wake/vortex_lattice.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 
@@ -50,6 +51,40 @@ void inboard_sheet(LatticeOptions& o, double r_root, int strips) {
   for (int s = 0; s < strips; ++s) {
     o.inboard_radii.push_back(r_root + (s + 0.5) * (o.tip_radius - r_root) / strips);
     o.inboard_weights.push_back(1.0 / strips);
+  }
+}
+
+void append_loading_sheet_shape(const LatticeOptions& o, const std::vector<double>& r,
+                                const std::vector<double>& gamma, std::vector<double>& out) {
+  require(r.size() == gamma.size() && !r.empty(), "loading sheet circulation", gamma.size(),
+          "one circulation per radius, at least one");
+  const std::size_t S = o.inboard_radii.size();
+  double g_max = 0.0;
+  for (double g : gamma)
+    if (std::abs(g) > std::abs(g_max)) g_max = g;
+  if (!(std::abs(g_max) > 1e-12)) {
+    for (std::size_t s = 0; s < S; ++s) out.push_back(1.0 / static_cast<double>(S));
+    return;
+  }
+  // G at the points: the running maximum of Gamma / Gamma_max from the root, so the sheet is of
+  // one sign and G is continuous in the circulation (a peak moving between two nearly equal
+  // points does not jump).
+  std::vector<double> G(gamma.size());
+  double run = -1e300;
+  for (std::size_t i = 0; i < gamma.size(); ++i) G[i] = run = std::max(run, gamma[i] / g_max);
+  auto at = [&](double x) {
+    if (x <= o.r_root + 1e-12) return 0.0;
+    if (x <= r.front()) return G.front();
+    if (x >= r.back()) return 1.0;
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(r.begin(), r.end(), x) -
+                                                   r.begin());
+    const double t = (x - r[i - 1]) / (r[i] - r[i - 1]);
+    return (1.0 - t) * G[i - 1] + t * G[i];
+  };
+  const double d = (o.tip_radius - o.r_root) / static_cast<double>(S);
+  for (std::size_t s = 0; s < S; ++s) {
+    const double e0 = o.r_root + static_cast<double>(s) * d;
+    out.push_back(at(e0 + d) - at(e0));
   }
 }
 
@@ -104,14 +139,16 @@ Point3 tip_node(const LatticeOptions& o, int l, int k) {
 namespace {
 
 struct Ring {
-  double radius, weight;  // inboard side at `radius`, strength weight x Gamma_j
+  // Inboard side at `radius`; strength w0 Gamma_j0 + w1 Gamma_j1 over the element's two edges
+  // (created at azimuth indices j0 and j1), each weight halved by the caller.
+  double radius, w0, w1;
 };
 
 // Inboard rings of the wake element at age phi (seed Fig. 6): the far-wake sheet of the
 // options, or during rollup the distribution 0 (root) -> Gamma_max (r_ru) -> f Gamma_max (tip)
 // in stepped form: ring s starts at the middle of strip s and carries the change of the
 // circulation across the strip.
-void wake_rings(const LatticeOptions& o, double phi, std::vector<Ring>& rings) {
+void wake_rings(const LatticeOptions& o, double phi, int j0, int j1, std::vector<Ring>& rings) {
   rings.clear();
   if (o.rollup_age > 0.0 && phi < o.rollup_age) {
     const double t = phi / o.rollup_age;
@@ -126,12 +163,19 @@ void wake_rings(const LatticeOptions& o, double phi, std::vector<Ring>& rings) {
     const double d = (o.tip_radius - o.r_root) / S;
     for (int i = 0; i < S; ++i) {
       const double e0 = o.r_root + i * d, e1 = e0 + d;
-      rings.push_back({e0 + 0.5 * d, G(e1) - G(e0)});
+      rings.push_back({e0 + 0.5 * d, G(e1) - G(e0), G(e1) - G(e0)});
     }
     return;
   }
-  for (std::size_t r = 0; r < o.inboard_radii.size(); ++r)
-    rings.push_back({o.inboard_radii[r], o.inboard_weights[r]});
+  const std::size_t S = o.inboard_radii.size();
+  for (std::size_t r = 0; r < S; ++r) {
+    if (o.sheet_shape.empty()) {
+      rings.push_back({o.inboard_radii[r], o.inboard_weights[r], o.inboard_weights[r]});
+    } else {
+      rings.push_back({o.inboard_radii[r], o.sheet_shape[static_cast<std::size_t>(j0) * S + r],
+                       o.sheet_shape[static_cast<std::size_t>(j1) * S + r]});
+    }
+  }
 }
 
 // Hover / axial-flight far wake (seed Fig. 8) below the end of the detailed wake.
@@ -184,6 +228,9 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l) {
               o.core_growth_ages.size() == static_cast<std::size_t>(o.azimuth_steps),
           "core growth ages", o.core_growth_ages.size(), "empty or one per azimuth step");
   require(o.far_turns >= 0, "inflow.wake.far_turns", o.far_turns, "must be >= 0");
+  require(o.sheet_shape.empty() ||
+              o.sheet_shape.size() == o.inboard_radii.size() * static_cast<std::size_t>(o.azimuth_steps),
+          "loading sheet shape", o.sheet_shape.size(), "empty or one weight per ring and azimuth");
   require(o.near_steps == 0 || o.near_edges.size() >= 2, "near wake edges", o.near_edges.size(),
           "need at least two strip edges");
   const int J = o.azimuth_steps, N = o.blades;
@@ -221,7 +268,10 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l) {
             if (w == 0.0) continue;
             const Point3 b0 = at(psi_m, p0, rb), b1 = at(psi_m, p1, rb);
             if (k > 0) s.add(a0, b0, o.inboard_core, u0, 0.5 * w, u1, 0.5 * w, k);
-            s.add(b0, b1, o.near_core, u0, 0.5 * w, u1, 0.5 * w, k);
+            // The line trailed at the release radius: release_core when given (the blade points
+            // outboard of it, blade_influence), else the near-wake core.
+            const bool release = i == M - 1 && rb == o.near_edges[i + 1] && o.release_core > 0.0;
+            s.add(b0, b1, release ? o.release_core : o.near_core, u0, 0.5 * w, u1, 0.5 * w, k);
             s.add(b1, a1, o.inboard_core, u0, 0.5 * w, u1, 0.5 * w, k);
             s.add(a1, a0, o.near_core, u0, 0.5 * w, u1, 0.5 * w, k);
           }
@@ -234,19 +284,19 @@ LatticeSegments build_lattice(const LatticeOptions& o, int l) {
       // older wake), rear (tip -> inboard), inboard side (toward younger wake): a positive
       // Gamma lifts and trails the tip vortex with the right-hand rule. The tip sides of the
       // nested rings coincide and are added once with the summed weight.
-      wake_rings(o, 0.5 * (p0 + p1), rings);
-      double total = 0.0;
+      wake_rings(o, 0.5 * (p0 + p1), j0, j1, rings);
+      double total0 = 0.0, total1 = 0.0;
       for (const Ring& r : rings) {
-        const double w = r.weight;
-        total += w;
+        const double w0 = 0.5 * r.w0, w1 = 0.5 * r.w1;
+        total0 += w0;
+        total1 += w1;
         const Point3 in0 = at_sheet(psi_m, p0, r.radius), in1 = at_sheet(psi_m, p1, r.radius);
         if (!(m == 0 && k == 0) || o.reference_bound)
-          s.add(in0, tip0, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w, k, -1, n0);
-        s.add(tip1, in1, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w, k, n1, -1);
-        s.add(in1, in0, o.inboard_core, j0, 0.5 * w, j1, 0.5 * w, k);
+          s.add(in0, tip0, o.inboard_core, j0, w0, j1, w1, k, -1, n0);
+        s.add(tip1, in1, o.inboard_core, j0, w0, j1, w1, k, n1, -1);
+        s.add(in1, in0, o.inboard_core, j0, w0, j1, w1, k);
       }
-      s.add(tip0, tip1, tip_core_at(o, lm, p0), j0, 0.5 * total, j1, 0.5 * total, k, n0, n1,
-            true);
+      s.add(tip0, tip1, tip_core_at(o, lm, p0), j0, total0, j1, total1, k, n0, n1, true);
     }
   }
   if (o.far_model == FarModel::cylinder) add_cylinder(o, s);
@@ -315,8 +365,43 @@ std::vector<double> rotate_influence(const LatticeOptions& o, const std::vector<
   return cl;
 }
 
+namespace {
+
+std::vector<std::vector<double>> blade_influence_at(const LatticeOptions& o,
+                                                    const std::vector<double>& r);
+
+}  // namespace
+
 std::vector<std::vector<double>> blade_influence(const LatticeOptions& o,
                                                  const std::vector<double>& r) {
+  // Blade points outboard of the release radius lie within a core radius of the tip vortex
+  // that the near wake's outermost line represents, where a lifting-line trailer would be
+  // singular (they carry no circulation of their own): they see that line with the tip
+  // vortex's core (docs/theory/wake-fidelity.md). The lifting points keep the lifting line.
+  const double release = o.near_edges.empty() ? 1e300 : o.near_edges.back();
+  std::vector<std::size_t> outer;
+  std::vector<double> r_outer;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (o.near_steps > 0 && r[i] > release + 1e-12) {
+      outer.push_back(i);
+      r_outer.push_back(r[i]);
+    }
+  if (outer.empty()) return blade_influence_at(o, r);
+  std::vector<std::vector<double>> C = blade_influence_at(o, r);
+  LatticeOptions cored = o;
+  cored.release_core = o.tip_core;
+  const auto C_outer = blade_influence_at(cored, r_outer);
+  const std::size_t U = static_cast<std::size_t>(o.unknowns());
+  for (std::size_t l = 0; l < C.size(); ++l)
+    for (std::size_t q = 0; q < outer.size(); ++q)
+      std::copy_n(&C_outer[l][3 * q * U], 3 * U, &C[l][3 * outer[q] * U]);
+  return C;
+}
+
+namespace {
+
+std::vector<std::vector<double>> blade_influence_at(const LatticeOptions& o,
+                                                    const std::vector<double>& r) {
   const int J = o.azimuth_steps;
   const std::size_t P = r.size();
   std::vector<std::vector<double>> C(J);
@@ -341,6 +426,8 @@ std::vector<std::vector<double>> blade_influence(const LatticeOptions& o,
     for (int l = 1; l < J; ++l) C[l] = rotate_influence(o, C[0], l);
   return C;
 }
+
+}  // namespace
 
 LatticeField lattice_field(const LatticeOptions& o, int l, const std::vector<double>& gamma) {
   require(gamma.size() == static_cast<std::size_t>(o.unknowns()), "gamma", gamma.size(),

@@ -43,6 +43,11 @@ struct LatticeOptions {
   // weight 1/S (inboard_sheet); a single ring from r_in with weight 1 is constant circulation.
   std::vector<double> inboard_radii{0.2};
   std::vector<double> inboard_weights{1.0};
+  // The loading sheet (InboardSheet::loading): when not empty (size J S, S = inboard_radii
+  // size), the weights of the S inboard rings of the far-wake element created at azimuth
+  // index j are sheet_shape[j S + s] in place of inboard_weights (each row sums to 1: the tip
+  // vortex carries Gamma_max). See loading_sheet_shape.
+  std::vector<double> sheet_shape;
   double tip_radius = 1.0;      // tip vortex release radius (/ R)
   double tip_core = 0.05;       // core radius of the tip sides (/ R)
   double inboard_core = 0.2;    // large core of the inboard and shed sides (/ R)
@@ -61,6 +66,9 @@ struct LatticeOptions {
   // radius; the rest trails midway between the outermost circulation point and the tip.
   double f_nw = 1.0;
   double near_outer_point = 1.0;  // radius of the outermost circulation point (for f_nw < 1)
+  // Core of the near-wake line trailed at the release radius (near_edges.back()); 0: near_core.
+  // blade_influence gives it the tip core for the blade points outboard of the release radius.
+  double release_core = 0.0;
   // Rolling-up wake (seed Fig. 6) from the end of the near wake (or age 0 for the other
   // blades) to age rollup_age: circulation 0 at the root, Gamma_max at r_ru, f Gamma_max at
   // the tip, with r_ru -> tip and f -> 1 linearly in age. rollup_age = 0: none.
@@ -131,6 +139,16 @@ struct LatticeField {
 // Inboard radii and weights of the seed's linear inboard sheet with S strips.
 void inboard_sheet(LatticeOptions& o, double r_root, int strips);
 
+// Ring weights of the loading sheet for one creation azimuth, in the stepped form of the
+// S = o.inboard_radii strips between o.r_root and o.tip_radius: ring s (from the middle of strip
+// s) carries G(e_s+1) - G(e_s), where G = 0 at the root and, at the circulation points (r, gamma,
+// r ascending), the running maximum of Gamma / Gamma_max from the root: Gamma / Gamma_max inboard
+// of the peak, 1 outboard of it (rolled up into the tip vortex); linear between the points and
+// held at the innermost value down to the root. Appends S weights summing to 1 to `out`; the linear
+// sheet's weights when the circulation has no peak (|Gamma_max| ~ 0).
+void append_loading_sheet_shape(const LatticeOptions& o, const std::vector<double>& r,
+                                const std::vector<double>& gamma, std::vector<double>& out);
+
 // Segments of the whole wake seen by the reference blade at psi_l = l 2 pi / J.
 LatticeSegments build_lattice(const LatticeOptions& o, int l);
 
@@ -184,7 +202,9 @@ std::vector<double> rotate_influence(const LatticeOptions& o, const std::vector<
                                      int l);
 
 // Influence matrices for the blade points (radii r, in the disk plane z = 0) of the reference
-// blade at every azimuth psi_l, l = 0..J-1: what the rotor solution needs per geometry. With no
+// blade at every azimuth psi_l, l = 0..J-1: what the rotor solution needs per geometry. Points
+// outboard of the release radius (near_edges.back(), with a near wake) see the near wake's
+// release line with the tip core (release_core = tip_core). With no
 // in-plane free stream one computation is rotated to all azimuths (rotate_influence); otherwise
 // the J azimuths run as parallel tasks.
 std::vector<std::vector<double>> blade_influence(const LatticeOptions& o,

@@ -16,6 +16,13 @@ enum class WakeGeometry { rigid, two_stage, landgrebe, kocurek_tangler };
 // seed's hover far wake (Fig. 8): vorticity spread into a cylindrical sheet plus an axial root
 // vortex; none = no far wake.
 enum class FarWake { automatic, helix, cylinder, none };
+// Circulation of the far wake's inboard sheet (seed Fig. 6): linear = the seed's, 0 at the root
+// to Gamma_max at the tip; loading = the bound circulation of the creation azimuth inboard of
+// its peak (root vortex and trailed sheet as the blade sheds them), Gamma_max outboard, where
+// the trailed vorticity has rolled up into the tip vortex (docs/theory/wake-fidelity.md);
+// automatic = linear in axial flight (the seed's hover wake, with its cylinder far wake and
+// the hover geometry laws fitted with it), loading in edgewise flight.
+enum class InboardSheet { automatic, linear, loading };
 
 constexpr auto enum_names(FreeWakeSolver) {
   using enum FreeWakeSolver;
@@ -36,6 +43,11 @@ constexpr auto enum_names(FarWake) {
   return options::EnumNames<FarWake, 4>{
       "FarWake", {{{"auto", automatic}, {"helix", helix}, {"cylinder", cylinder}, {"none", none}}}};
 }
+constexpr auto enum_names(InboardSheet) {
+  using enum InboardSheet;
+  return options::EnumNames<InboardSheet, 3>{
+      "InboardSheet", {{{"auto", automatic}, {"linear", linear}, {"loading", loading}}}};
+}
 inline const char* to_string(FreeWakeSolver s) { return options::name_of(s); }
 inline const char* to_string(WakeGeometry g) { return options::name_of(g); }
 inline const char* to_string(FarWake w) { return options::name_of(w); }
@@ -48,7 +60,8 @@ struct WakeOptions {
   int far_turns = 30;               // L: further revolutions of far wake (seed: 30)
   double core_radius_over_R = 0.05; // tip vortex core
   double inboard_core_over_R = 0.2; // large core of the inboard and shed lines
-  int inboard_strips = 4;           // lines representing the linear inboard sheet (Fig. 6)
+  int inboard_strips = 4;           // lines representing the inboard sheet (Fig. 6)
+  InboardSheet inboard_sheet = InboardSheet::automatic;
   double near_wake_deg = 30.0;      // extent of the reference blade's detailed near wake
   double near_core_over_R = 0.005;  // core of the near-wake trailed lines (small: the lines lie
                                     // midway between the circulation points)
@@ -129,6 +142,12 @@ void visit_fields(WakeOptions& o, V& v) {
            {.min = 0, .min_open = true, .doc = "inboard wake core radius / R"});
   v.integer("inboard_strips", o.inboard_strips,
             {.min = 1, .max = 50, .doc = "lines of the inboard sheet"});
+  v.choice("inboard_sheet", o.inboard_sheet,
+           {.doc = "circulation of the far wake's inboard sheet",
+            .note = "`linear`: the seed's, 0 at the root to Gamma_max at the tip; `loading`: the "
+                    "bound circulation of the creation azimuth inboard of its peak, Gamma_max "
+                    "outboard (rolled up into the tip vortex); `auto`: linear in axial flight "
+                    "(the seed's hover wake), loading in edgewise flight"});
   v.number("near_wake_deg", o.near_wake_deg,
            {.unit = "deg", .min = 0, .max = 360, .contract = true,
             .doc = "near-wake extent in degrees",

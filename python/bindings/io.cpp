@@ -47,6 +47,7 @@ void bind_io(py::module_& m) {
   bind_enum<WakeGeometry>(m);
   bind_enum<FreeWakeSolver>(m);
   bind_enum<FarWake>(m);
+  bind_enum<InboardSheet>(m);
   bind_enum<TrimType>(m);
   bind_enum<TrimTarget>(m);
   bind_enum<TrimVariable>(m);

@@ -205,6 +205,66 @@ TEST(VortexLattice, NearWakeRollupAndTipFractionConserveVorticity) {
   EXPECT_NEAR(field(100.0) / field(200.0), 8.0, 0.2);
 }
 
+// The loading sheet (InboardSheet::loading): ring weights from the bound circulation of the
+// creation azimuth. Its limits are exact: a circulation linear from 0 at the root to its peak at
+// the release radius is the seed's linear sheet, a constant circulation is a root vortex.
+LatticeOptions sheet_options(int strips) {
+  LatticeOptions o = hover_options(2, 0.05);
+  o.tip_radius = 0.97;
+  o.r_root = 0.2;
+  inboard_sheet(o, o.r_root, strips);
+  return o;
+}
+
+TEST(LoadingSheet, LinearCirculationIsTheSeedsLinearSheet) {
+  const LatticeOptions o = sheet_options(5);
+  std::vector<double> r, gamma, shape;
+  for (int i = 0; i <= 20; ++i) {
+    r.push_back(0.2 + 0.77 * i / 20.0);
+    gamma.push_back(0.013 * (r.back() - 0.2) / 0.77);
+  }
+  append_loading_sheet_shape(o, r, gamma, shape);
+  ASSERT_EQ(shape.size(), 5u);
+  for (std::size_t s = 0; s < shape.size(); ++s) EXPECT_NEAR(shape[s], o.inboard_weights[s], 1e-12);
+}
+
+TEST(LoadingSheet, ConstantCirculationIsARootVortexAndOutboardOfThePeakRollsUp) {
+  const LatticeOptions o = sheet_options(4);
+  std::vector<double> shape;
+  append_loading_sheet_shape(o, {0.3, 0.6, 0.9}, {0.01, 0.01, 0.01}, shape);
+  EXPECT_NEAR(shape[0], 1.0, 1e-12);  // all the inboard trailing at the root
+  for (int s = 1; s < 4; ++s) EXPECT_NEAR(shape[s], 0.0, 1e-12);
+  // A peak at 0.6 with a fall-off outboard: nothing trails outboard of the peak (rolled up into
+  // the tip vortex), and the weights still sum to 1 (the tip vortex carries Gamma_max).
+  shape.clear();
+  append_loading_sheet_shape(o, {0.3, 0.6, 0.9}, {-0.005, -0.01, -0.004}, shape);
+  double sum = 0.0;
+  for (double w : shape) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_NEAR(shape[0], 0.5 + 0.5 * (0.3925 - 0.3) / 0.3, 1e-12);  // root jump + ramp to e_1
+  EXPECT_NEAR(shape[3], 0.0, 1e-12);
+  // No circulation: the seed's linear sheet.
+  shape.clear();
+  append_loading_sheet_shape(o, {0.3, 0.6, 0.9}, {0.0, 0.0, 0.0}, shape);
+  for (double w : shape) EXPECT_NEAR(w, 0.25, 1e-12);
+}
+
+TEST(LoadingSheet, UniformShapeIsTheLinearSheetInTheLattice) {
+  // sheet_shape rows equal to the linear weights give the linear sheet's lattice exactly; a
+  // different shape at one creation azimuth changes only what that azimuth's wake induces.
+  LatticeOptions o = sheet_options(4);
+  o.convection = {0.15, 0.0, 0.01};
+  const std::vector<double> x{0.3, -0.5, 0.8}, y{0.1, 0.4, -0.6}, z{0.05, 0.0, -0.02};
+  const auto linear = lattice_influence(o, 3, x, y, z, 1);
+  for (int j = 0; j < o.azimuth_steps; ++j)
+    o.sheet_shape.insert(o.sheet_shape.end(), o.inboard_weights.begin(), o.inboard_weights.end());
+  const auto same = lattice_influence(o, 3, x, y, z, 1);
+  ASSERT_EQ(linear.size(), same.size());
+  for (std::size_t i = 0; i < linear.size(); ++i) EXPECT_NEAR(same[i], linear[i], 1e-14);
+  o.sheet_shape.resize(3);
+  EXPECT_THROW(build_lattice(o, 0), std::invalid_argument);
+}
+
 TEST(VortexLattice, RejectsAzimuthStepsNotAMultipleOfTheBlades) {
   LatticeOptions o = hover_options(2, 0.05);
   o.blades = 5;
