@@ -174,7 +174,6 @@ def table(J: int, save: str | None) -> None:
 SENSITIVITY: list[tuple[str, dict]] = [
     ("defaults", {}),
     ("seed's linear inboard sheet", {"inboard_sheet": "linear"}),
-    ("loading inboard sheet", {"inboard_sheet": "loading"}),
     ("tip core 0.01 R", {"core_radius_over_R": 0.01}),
     ("tip core 0.02 R", {"core_radius_over_R": 0.02}),
     ("tip core 0.10 R", {"core_radius_over_R": 0.10}),

@@ -86,6 +86,18 @@ CASES["elastic/hingeless_follow_trim"] = (_elastic("hingeless", follow_trim=True
 CASES["elastic/gimballed"] = (_elastic("gimballed", modes=2), True)
 
 
+# The cases the wake-fidelity issue (15) changes on purpose, and why: every vortex-wake case. (1)
+# The blade points outboard of the release radius, which carry no circulation, see the near
+# wake's release line with the tip-vortex core instead of the lifting-line trailer's 0.005 R
+# core; they had a singular upwash there (about -0.06 at 0.98 R), which entered their profile
+# drag (hover C_P fell 20 %) and the disk-mean induced velocity that convects the prescribed
+# wake. (2) In edgewise flight the far wake's inboard sheet carries the bound circulation of its
+# creation azimuth (inflow.wake.inboard_sheet: auto = loading), not the seed's linear sheet.
+# Their reference is summaries_wake_fidelity.json (`--wake-fidelity` writes it and the table
+# wake_fidelity_before_after.md); the rest stay on summaries_before.json.
+WAKE_FIDELITY_CASES = [name for name in CASES if "wake" in name]
+
+
 def summary(name: str) -> dict[str, Any]:
     make, trim = CASES[name]
     case = rc.load_case(make())
@@ -93,9 +105,9 @@ def summary(name: str) -> dict[str, Any]:
     return s.summary()
 
 
-def main(path: str) -> None:
+def main(path: str, names: list[str] | None = None) -> None:
     out = {}
-    for name in CASES:
+    for name in names or CASES:
         out[name] = summary(name)
         print(f"{name}: CT {out[name]['CT']:.8g} converged {out[name]['converged']}",
               flush=True)
@@ -106,20 +118,32 @@ def main(path: str) -> None:
 TABLE_KEYS = ("CT", "CP", "collective_deg", "cyclic_sin_deg", "beta1c_deg", "iterations")
 
 
-def table(before_path: str, out_path: str) -> None:
+ARCHITECTURE_NOTE = [
+    "# Summaries before and after the architecture change", "",
+    "Written by `python tests/python/regression_cases.py --table`; before: "
+    "tests/data/regression/summaries_before.json (main at 235ab31). Every other value is "
+    "bitwise equal; the hingeless_blade change is its Lock number alone, now from the "
+    "structural table instead of a disagreeing rigid-blade mass (intended; "
+    "test_regression_summaries.py checks it in closed form). The vortex-wake cases have "
+    "changed since, on purpose: wake_fidelity_before_after.md."]
+WAKE_FIDELITY_NOTE = [
+    "# Vortex-wake summaries before and after the wake-fidelity issue (15)", "",
+    "Written by `python tests/python/regression_cases.py --wake-fidelity`; before: "
+    "tests/data/regression/summaries_before.json; after: summaries_wake_fidelity.json. The "
+    "reasons are in regression_cases.py (WAKE_FIDELITY_CASES): the blade points outboard of the "
+    "release radius no longer see a singular lifting-line trailer, and in edgewise flight the "
+    "inboard sheet carries the bound circulation (docs/theory/wake-fidelity.md)."]
+
+
+def table(before_path: str, out_path: str, names: list[str] | None = None,
+          note: list[str] | None = None) -> None:
     """Markdown table: each case's key values before and after, and the largest relative
     change over every numeric summary key."""
     before = json.loads(Path(before_path).read_text())
-    lines = ["# Summaries before and after the architecture change", "",
-             "Written by `python tests/python/regression_cases.py --table`; before: "
-             "tests/data/regression/summaries_before.json (main at 235ab31). Every other value is "
-             "bitwise equal; the hingeless_blade change is its Lock number alone, now from the "
-             "structural table instead of a disagreeing rigid-blade mass (intended; "
-             "test_regression_summaries.py checks it in closed form).", "",
-             "| case | " + " | ".join(f"{k} before / after" for k in TABLE_KEYS)
-             + " | max rel. change (all keys) |",
-             "|---" * (len(TABLE_KEYS) + 2) + "|"]
-    for name in CASES:
+    lines = (note or ARCHITECTURE_NOTE) + [
+        "", "| case | " + " | ".join(f"{k} before / after" for k in TABLE_KEYS)
+        + " | max rel. change (all keys) |", "|---" * (len(TABLE_KEYS) + 2) + "|"]
+    for name in names or [n for n in CASES if n not in WAKE_FIDELITY_CASES]:
         b, a = before[name], summary(name)
         worst = 0.0
         for k, v in b.items():
@@ -131,8 +155,12 @@ def table(before_path: str, out_path: str) -> None:
 
 
 if __name__ == "__main__":
+    here = Path(__file__).parents[1] / "data" / "regression"
     if sys.argv[1] == "--table":
-        here = Path(__file__).parents[1] / "data" / "regression"
         table(str(here / "summaries_before.json"), str(here / "before_after.md"))
+    elif sys.argv[1] == "--wake-fidelity":
+        main(str(here / "summaries_wake_fidelity.json"), WAKE_FIDELITY_CASES)
+        table(str(here / "summaries_before.json"), str(here / "wake_fidelity_before_after.md"),
+              WAKE_FIDELITY_CASES, WAKE_FIDELITY_NOTE)
     else:
         main(sys.argv[1])

@@ -25,6 +25,8 @@ TIMES: dict[str, float] = {}
 def test_notebook_runs_in_fast_mode(path, tmp_path, monkeypatch):
     monkeypatch.setenv("ROTORCRAFT_FAST", "1")
     monkeypatch.setenv("MPLBACKEND", "Agg")
+    # Notebooks that use a study module of the repository (notebooks/lv_inflow.ipynb) find it here.
+    monkeypatch.setenv("ROTORCRAFT_REPO", str(Path(__file__).resolve().parents[2]))
     nb = nbformat.read(path, as_version=4)
     # Committed without outputs (keeps diffs reviewable).
     assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code"), path.name

@@ -8,7 +8,10 @@ The reference is tests/data/regression/summaries_before.json, written by
 round-off), counts and statuses exact, for every case, trimmed or not: the change kept the
 arithmetic and the iteration paths, and the values measured equal bit for bit (before_after.md).
 A future change that alters an iteration path may widen this to the trim tolerance for the
-cases it affects, with the reason.
+cases it affects, with the reason. The wake-fidelity issue (15) changed the vortex-wake cases on
+purpose (reasons: regression_cases.WAKE_FIDELITY_CASES); they are held to the same tolerance
+against tests/data/regression/summaries_wake_fidelity.json (before and after:
+wake_fidelity_before_after.md), every other case to summaries_before.json.
 The table of every value before and after is tests/data/regression/before_after.md
 (regenerate: `python tests/python/regression_cases.py --table`).
 """
@@ -20,10 +23,13 @@ import math
 from pathlib import Path
 
 import pytest
-from regression_cases import CASES, summary
+from regression_cases import CASES, WAKE_FIDELITY_CASES, summary
 
-BEFORE = json.loads(
-    (Path(__file__).parents[1] / "data" / "regression" / "summaries_before.json").read_text())
+_HERE = Path(__file__).parents[1] / "data" / "regression"
+BEFORE = json.loads((_HERE / "summaries_before.json").read_text())
+_WAKE_FIDELITY = json.loads((_HERE / "summaries_wake_fidelity.json").read_text())
+assert set(_WAKE_FIDELITY) == set(WAKE_FIDELITY_CASES), "regenerate: regression_cases.py --wake-fidelity"
+BEFORE.update(_WAKE_FIDELITY)
 
 # Keys that are not results of the analysis (or are counts compared separately).
 _IGNORED = {"name"}
