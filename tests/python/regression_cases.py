@@ -95,7 +95,7 @@ CASES["elastic/gimballed"] = (_elastic("gimballed", modes=2), True)
 # creation azimuth (inflow.wake.inboard_sheet: auto = loading), not the seed's linear sheet.
 # Their reference is summaries_wake_fidelity.json (`--wake-fidelity` writes it and the table
 # wake_fidelity_before_after.md); the rest stay on summaries_before.json.
-WAKE_FIDELITY_CASES = [name for name in CASES if "wake" in name]
+WAKE_FIDELITY_CASES = [name for name in CASES if "wake" in name or "prescribed" in name]
 
 
 def summary(name: str) -> dict[str, Any]:

@@ -2,8 +2,9 @@
 prescribed vortex wake (lifting line, near wake, far-wake cylinder), against the measured C_T
 (NASA TM-81232; copy with provenance in tests/data/validation) and the momentum result.
 
-What holds, and is asserted: every wake solution converges; the rigid and Landgrebe wakes are
-closer to the measured C_T than momentum theory at every collective; the Kocurek-Tangler tip
+What holds, and is asserted: every wake solution converges; the Landgrebe wake is closer to
+the measured C_T than momentum theory at every collective, the rigid wake at 12 deg and within
+1.5 points of momentum at 5 and 8 deg (see below: issue 15); the Kocurek-Tangler tip
 vortex passes under the following blade at the measured position when it is built for the
 measured thrust. What does not hold, and is recorded as a strict expected failure: the
 Kocurek-Tangler thrust within 10 % of measured. As the seed reports (Part II section 4), the
@@ -51,13 +52,43 @@ def test_wake_thrust_report(thrust, caradonna_tung_measured):
     print("\nC_T error at 5 / 8 / 12 deg:\n" + "\n".join(lines))
 
 
-@pytest.mark.parametrize("model", ["rigid", "landgrebe"])
-def test_rigid_and_landgrebe_wakes_beat_momentum(thrust, caradonna_tung_measured, model):
+def test_landgrebe_wake_beats_momentum(thrust, caradonna_tung_measured):
     ct = caradonna_tung_measured
     for th in COLLECTIVES:
-        wake = abs(thrust[model, th] / ct[th]["CT"] - 1)
+        wake = abs(thrust["landgrebe", th] / ct[th]["CT"] - 1)
         momentum = abs(thrust["momentum", th] / ct[th]["CT"] - 1)
-        assert wake < momentum, (model, th, wake, momentum)
+        assert wake < momentum, (th, wake, momentum)
+
+
+# The rigid wake against momentum theory. Until the wake-fidelity issue (15) the rigid wake was
+# closer to the measurement at every collective (+19.2, +12.2, +13.3 % against momentum's +21.7,
+# +14.4, +17.7 %), but only because the blade points outboard of the release radius saw a
+# singular upwash from the lifting-line trailer there, which lowered the disk-mean inflow that
+# convects the rigid wake. With that fixed (docs/theory/wake-fidelity.md) the rigid wake gives
+# +23.0, +15.3, +15.8 %: within 1.5 points of momentum at 5 and 8 deg, closer at 12 deg. A rigid
+# hover wake convected at the disk-mean inflow is momentum theory with a nonuniform
+# distribution (docs/theory/prescribed-wake.md, momentum limit), so its thrust at fixed
+# collective is expected near the momentum value; the contracting wakes (Landgrebe, free) are
+# the ones that must do better.
+def test_rigid_wake_near_momentum_and_closer_at_high_thrust(thrust, caradonna_tung_measured):
+    ct = caradonna_tung_measured
+    for th in COLLECTIVES:
+        wake = abs(thrust["rigid", th] / ct[th]["CT"] - 1)
+        momentum = abs(thrust["momentum", th] / ct[th]["CT"] - 1)
+        assert wake < momentum + 0.015, (th, wake, momentum)
+    assert (abs(thrust["rigid", 12.0] / ct[12.0]["CT"] - 1)
+            < abs(thrust["momentum", 12.0] / ct[12.0]["CT"] - 1))
+
+
+@pytest.mark.xfail(strict=True, reason="issue 15: with the singular tip inflow removed the rigid "
+                   "hover wake is 1.3 and 0.9 points further from the measured C_T than momentum "
+                   "at 5 and 8 deg (docs/theory/wake-fidelity.md)")
+def test_rigid_wake_beats_momentum_at_low_thrust(thrust, caradonna_tung_measured):
+    ct = caradonna_tung_measured
+    for th in (5.0, 8.0):
+        wake = abs(thrust["rigid", th] / ct[th]["CT"] - 1)
+        momentum = abs(thrust["momentum", th] / ct[th]["CT"] - 1)
+        assert wake < momentum, (th, wake, momentum)
 
 
 @pytest.mark.xfail(strict=True, reason="Kocurek-Tangler far-wake convection gives too little "
