@@ -8,7 +8,7 @@ used, based on the measured position of the rolled up tip vortex"); the lifting 
 example's tip loss B = 0.97 (with B = 0.985 there too, C_T is 5-6 % higher).
 
 Asserted: every solution converges (relaxation sweeps and geometry updates); the thrust is
-within 5 % of the measurement at 5, 8 and 12 deg (measured here: +0.0, +0.0, +3.3 %; the
+within 5 % of the measurement at 5, 8 and 12 deg (measured here: -0.2, -0.4, +2.7 %; the
 prescribed Kocurek-Tangler wake is +36, +28, +25 %, test_validation_caradonna_tung_wake.py), so
 the free geometry supplies the induced power the prescribed formulas lack; and the vortex at
 180 deg within the issue's 0.015 R of the measured position: depth -0.001, -0.011, +0.008 R,
