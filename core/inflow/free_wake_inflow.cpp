@@ -2,7 +2,6 @@
 // relaxed along the characteristics or integrated along the wake age for the present
 // circulation (core/wake/free_wake.hpp), from the last free geometry or the prescribed start;
 // done when successive free geometries differ by less than 5 x the free-wake tolerance.
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -32,20 +31,14 @@ class FreeWakeInflow final : public VortexWakeInflow {
     }
     if (w.options.freeze_geometry && state.wake->options->tip_nodes) {
       // The frozen geometry keeps the present loading: the loading sheet's ring weights are
-      // circulation, not geometry, so the lattice is rebuilt on the held nodes when they moved
-      // by more than 1e-3 (as the prescribed wake does; no free-wake iterations).
+      // circulation, not geometry, so the lattice is rebuilt on the held nodes when the weights
+      // moved by more than 1e-3 (as the prescribed wake does; no free-wake iterations).
       const auto& held = *state.wake;
-      if (!held.options->sheet_shape.empty()) {
-        const auto shape = loading_sheet_shape(rotor, *held.options);
-        double moved = 0.0;
-        for (std::size_t i = 0; i < shape.size(); ++i)
-          moved = std::max(moved, std::abs(shape[i] - held.options->sheet_shape[i]));
-        if (moved > 1e-3) {
-          const wake::PrescribedConstants k{held.K1, held.K2, held.K3, held.K4};
-          state.wake = build_wake(rotor, k, CT, lambda_i, held.options->tip_nodes);
-          ++state.wake_updates;
-          return false;
-        }
+      if (sheet_shape_change(rotor, *held.options) > 1e-3) {
+        const wake::PrescribedConstants k{held.K1, held.K2, held.K3, held.K4};
+        state.wake = build_wake(rotor, k, CT, lambda_i, held.options->tip_nodes);
+        ++state.wake_updates;
+        return false;
       }
       info.status = SolverStatus::converged;
       return true;

@@ -36,12 +36,8 @@ class PrescribedWakeInflow final : public VortexWakeInflow {
     for (std::size_t j = 0; j < flap.size() && j < wake.options->flap.size(); ++j)
       moved = std::max(moved, std::abs(flap[j] - wake.options->flap[j]));
     // ... or the loading sheet's shape moved by more than 1e-3 of Gamma_max.
-    if (!wake.options->sheet_shape.empty() && !state.hold_geometry) {
-      const auto shape = loading_sheet_shape(rotor, *wake.options);
-      for (std::size_t i = 0; i < shape.size(); ++i)
-        moved = std::max(moved, 0.1 * std::abs(shape[i] - wake.options->sheet_shape[i]));
-    }
-    if ((change < 1e-3 && moved < 1e-4) || state.hold_geometry) {
+    if (state.hold_geometry ||
+        (change < 1e-3 && moved < 1e-4 && sheet_shape_change(rotor, *wake.options) < 1e-3)) {
       info.status = SolverStatus::converged;
       return true;
     }

@@ -51,6 +51,15 @@ std::vector<double> loading_sheet_shape(const RotorCoupling& rotor, const wake::
   return shape;
 }
 
+double sheet_shape_change(const RotorCoupling& rotor, const wake::LatticeOptions& o) {
+  if (o.sheet_shape.empty()) return 0.0;
+  const auto shape = loading_sheet_shape(rotor, o);
+  double change = 0.0;
+  for (std::size_t i = 0; i < shape.size(); ++i)
+    change = std::max(change, std::abs(shape[i] - o.sheet_shape[i]));
+  return change;
+}
+
 int lifting_points(const rotor::RotorModel& m) {
   int M = 0;
   for (const auto& p : m.points) M += p.lifting ? 1 : 0;

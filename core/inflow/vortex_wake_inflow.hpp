@@ -69,4 +69,8 @@ int lifting_points(const rotor::RotorModel& m);
 // circulation of the present solution at the lifting points, one row per azimuth.
 std::vector<double> loading_sheet_shape(const RotorCoupling& rotor, const wake::LatticeOptions& o);
 
+// Largest change of a ring weight between the loading sheet of the present solution and the one
+// the wake `o` was built with (fractions of Gamma_max); 0 without a loading sheet.
+double sheet_shape_change(const RotorCoupling& rotor, const wake::LatticeOptions& o);
+
 }  // namespace rotorcraft::inflow
