@@ -8,10 +8,13 @@
 //       Printed: time per iteration, Biot-Savart segment-point interactions per iteration and
 //       per second of kernel time, and the kernels' share of the thread time
 //       (kernel_share = kernel thread-seconds / (wall time x threads)).
-//   BM_FreeWakeTrim/solver:S/threads:N  one trimmed free-wake solution from a cold start
-//       (uniform, then prescribed, then free wake; target: under 10 s on 2 cores): time per
-//       trim, free-wake iterations of the last solution, and the kernel share over the trim's
-//       free-wake solves is not separated from the rest (the trim also runs the blade).
+//   BM_FreeWakeTrim/solver:S/threads:N/coupled:C  one trimmed free-wake solution from a cold
+//       start (uniform, then prescribed, then free wake; target: under 10 s on 2 cores): time
+//       per trim and free-wake iterations of the last solution (the kernel share over the trim's
+//       free-wake solves is not separated from the rest: the trim also runs the blade). C = 1
+//       the defaults (relaxation: Anderson-mixed sweeps, the circulation re-solved every
+//       inflow.wake.free_sweeps_per_update sweeps); C = 0 the plain relaxation converged on each
+//       geometry (free_anderson_depth = free_sweeps_per_update = 0), the baseline of the same run.
 // Run with perf/run_benchmarks.sh freewake.
 #include <benchmark/benchmark.h>
 
@@ -85,6 +88,8 @@ void BM_FreeWakeTrim(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
   io::Case c = free_wake_case(solver);
   c.inflow.model = io::InflowModel::free_wake;
+  if (state.range(2) == 0)
+    c.inflow.wake.free_anderson_depth = c.inflow.wake.free_sweeps_per_update = 0;
   set_thread_count(threads);
   int iterations = 0;
   double interactions = 0;
@@ -102,8 +107,8 @@ void BM_FreeWakeTrim(benchmark::State& state) {
   state.counters["free_iterations_last_solve"] = iterations;
   state.counters["interactions_last_solve"] = interactions;
 }
-BENCHMARK(BM_FreeWakeTrim)->ArgNames({"solver", "threads"})
-    ->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})
+BENCHMARK(BM_FreeWakeTrim)->ArgNames({"solver", "threads", "coupled"})
+    ->Args({0, 1, 1})->Args({0, 2, 1})->Args({0, 2, 0})->Args({1, 1, 1})->Args({1, 2, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -9,6 +9,7 @@
 // (momentum with the linear variation over the disk), prescribed_wake_inflow.cpp and
 // free_wake_inflow.cpp (vortex wake, seed Part I section 3). A new model is one new file plus
 // one line in inflow_registry.cpp.
+#include <array>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -47,6 +48,15 @@ struct InflowState {
   bool hold_geometry = false;
   // Counts of the last solve, reported with the wake.
   int wake_iterations = 0, wake_updates = 0;
+  // Free wake with inflow.wake.free_sweeps_per_update: the sweeps the present geometry has had
+  // since its relaxation began (carried across the partial updates, bounded by
+  // free_iterations; 0 once a relaxation converged), and whether the last update was partial
+  // (not counted as a geometry update).
+  int free_sweeps_pending = 0;
+  bool partial_geometry = false;
+  // Free wake: the last geometry whose relaxation converged (J (K + 1) tip-vortex nodes); the
+  // geometry has settled when two successive ones agree.
+  std::shared_ptr<const std::vector<std::array<double, 3>>> relaxed_nodes;
 };
 
 class InflowModel {

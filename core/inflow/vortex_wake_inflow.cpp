@@ -341,7 +341,10 @@ void VortexWakeInflow::solve_wake(RotorCoupling& rotor, InflowState& state,
   std::vector<int> argmax(J, 0), argmax_used(J, -1);
   Eigen::MatrixXd gain;  // J x P Newton sensitivity factors, from max_circulation
   SecantUpdate lambda_update, CT_update;
-  for (int g = 1; g <= w.options.geometry_iterations; ++g) {
+  // A partial free-wake update (sweeps cut at free_sweeps_per_update) is not a geometry update:
+  // its sweeps count toward free_iterations instead, which bounds them.
+  for (int g = 1; g <= w.options.geometry_iterations; g += state.partial_geometry ? 0 : 1) {
+    state.partial_geometry = false;
     bool converged = false;
     Eigen::PartialPivLU<Eigen::MatrixXd> newton;
     for (int it = 1; it <= w.options.max_iterations; ++it) {

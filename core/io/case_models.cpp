@@ -79,6 +79,7 @@ inflow::InflowSettings inflow_settings(const Case& c, const rotor::RotorModel& m
   v.relaxation.relaxation = is_set(w.free_relaxation) ? w.free_relaxation : 0.5;
   v.relaxation.tolerance = w.free_tolerance;
   v.relaxation.free_turns = w.free_turns;
+  v.relaxation.anderson_depth = w.free_anderson_depth;
   auto& a = v.age_integration;
   a.max_iterations = w.free_iterations;
   a.relaxation = is_set(w.free_relaxation) ? w.free_relaxation : 1.0;

@@ -288,6 +288,11 @@ void validate_free_wake(const Wake& w) {
     in_range(w.free_relaxation, 0.0, 1.0, "inflow.wake.free_relaxation",
              "relaxation factor omega", true, true);
   positive(w.free_tolerance, "inflow.wake.free_tolerance", "rms node change / R");
+  int_range(w.free_sweeps_per_update, 0, w.free_iterations, "inflow.wake.free_sweeps_per_update",
+            "relaxation sweeps before the circulation is re-solved (0: converge first), at most "
+            "inflow.wake.free_iterations");
+  int_range(w.free_anderson_depth, 0, 20, "inflow.wake.free_anderson_depth",
+            "Anderson mixing depth of the relaxation sweeps (0: plain relaxation)");
   in_range(w.core_growth_increment_deg, 0.0, 3600.0, "inflow.wake.core_growth_increment_deg",
            "age increment after the first intersection in degrees", false, true);
   in_range(w.core_growth_rate, 0.0, 10.0, "inflow.wake.core_growth_rate",

@@ -4,6 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <optional>
+
+#include <Eigen/Dense>
 
 #include "base/error.hpp"
 #include "base/parallel.hpp"
@@ -72,6 +75,39 @@ double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes) {
   return std::max(descent - o.convection.mu_z, 0.0);
 }
 
+AndersonMixing::AndersonMixing(Eigen::Index n, int depth)
+    : depth_(depth), dF_(n, depth), dG_(n, depth), f_(n), f_last_(n), g_last_(n) {}
+
+void AndersonMixing::step(const double* x_ptr, const double* g_ptr, double beta, double* out_ptr) {
+  const Eigen::Index n = f_.size();
+  Eigen::Map<const Eigen::VectorXd> x(x_ptr, n), g(g_ptr, n);
+  Eigen::Map<Eigen::VectorXd> out(out_ptr, n);
+  f_ = g - x;
+  const double norm = f_.norm();
+  if (have_last_ && norm > 2.0 * norm_last_) stored_ = next_ = 0;  // restart on growth
+  else if (have_last_) {
+    dF_.col(next_) = f_ - f_last_;
+    dG_.col(next_) = g - g_last_;
+    next_ = (next_ + 1) % depth_;
+    stored_ = std::min(stored_ + 1, depth_);
+  }
+  f_last_ = f_;
+  g_last_ = g;
+  norm_last_ = norm;
+  have_last_ = true;
+  out = x + beta * f_;
+  if (stored_ == 0) return;
+  // Least squares by the normal equations of the (small, m <= 20) Gram matrix, with a relative
+  // Tikhonov floor: the columns become nearly dependent as the iteration converges.
+  const auto F = dF_.leftCols(stored_);
+  Eigen::MatrixXd gram = F.transpose() * F;
+  gram.diagonal().array() += 1e-10 * gram.diagonal().maxCoeff() + 1e-300;
+  const Eigen::VectorXd theta = gram.ldlt().solve(F.transpose() * f_);
+  if (!theta.allFinite()) return;
+  for (int q = 0; q < stored_; ++q)
+    out -= theta[q] * ((dG_.col(q) - dF_.col(q)) + beta * dF_.col(q));
+}
+
 }  // namespace detail
 
 FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<double>& gamma,
@@ -94,6 +130,11 @@ FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<doubl
   FreeWakeResult result;
   result.free_turns = m;
   std::vector<Point3> V(J * stride), next(J * stride);
+  require(options.anderson_depth >= 0 && options.anderson_depth <= 20,
+          "inflow.wake.free_anderson_depth", options.anderson_depth, "0 to 20");
+  std::optional<detail::AndersonMixing> mixing;
+  if (options.anderson_depth > 0)
+    mixing.emplace(static_cast<Eigen::Index>(3 * next.size()), options.anderson_depth);
   std::atomic<double> interactions{0.0}, kernel_seconds{0.0};
   for (int it = 1; it <= options.max_iterations; ++it) {
     field.tip_nodes = nodes;
@@ -154,10 +195,16 @@ FreeWakeResult relax_tip_vortex(const LatticeOptions& o, const std::vector<doubl
       result.status = SolverStatus::diverged;
       break;
     }
+    // A new array each sweep: the lattice of the last sweep (field.tip_nodes) holds the old one.
     auto relaxed = std::make_shared<std::vector<Point3>>(*nodes);
-    for (std::size_t i = 0; i < next.size(); ++i)
-      for (int c = 0; c < 3; ++c)
-        (*relaxed)[i][c] += options.relaxation * (next[i][c] - (*relaxed)[i][c]);
+    if (mixing) {
+      mixing->step(nodes->front().data(), next.front().data(), options.relaxation,
+                   relaxed->front().data());
+    } else {
+      for (std::size_t i = 0; i < next.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+          (*relaxed)[i][c] += options.relaxation * (next[i][c] - (*relaxed)[i][c]);
+    }
     nodes = relaxed;
     if (change < options.tolerance) {
       result.status = SolverStatus::converged;

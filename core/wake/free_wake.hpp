@@ -26,6 +26,8 @@ struct FreeWakeOptions {
   double tolerance = 5e-4;    // rms node change per sweep / R
   int free_turns = 0;         // m, as AgeIntegrationOptions::free_turns (0 = automatic)
   int threads = 0;            // 0 = all cores (azimuths are the parallel tasks)
+  // Anderson mixing of the sweeps (detail::AndersonMixing): 0 = the plain relaxation by omega.
+  int anderson_depth = 0;
 };
 
 struct FreeWakeResult {

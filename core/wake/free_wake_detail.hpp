@@ -4,6 +4,8 @@
 #include <chrono>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/wake/vortex_lattice.hpp"
 
 namespace rotorcraft::wake::detail {
@@ -38,6 +40,28 @@ int checked_free_turns(const LatticeOptions& o, const std::vector<double>& gamma
 // Descent rate of the last stored turn (the far wake's K2): node (l, K) and (l, K - J) were
 // created at the same azimuth, one revolution of age apart.
 double far_descent(const LatticeOptions& o, const std::vector<Point3>& nodes);
+
+// Anderson mixing (Anderson 1965; Walker & Ni, SIAM J. Numer. Anal. 49, 2011) of the fixed
+// point x = G(x) that a relaxation sweep applies: with f_k = G(x_k) - x_k and the differences of
+// the last m residuals and images, dF and dG, the next iterate is
+//   x_{k+1} = x_k + beta f_k - (dX + beta dF) theta,  theta = argmin |f_k - dF theta|,
+// (dX = dG - dF) which is the plain relaxation x + beta f for m = 0. The sweep's node change
+// |f_k| stays the convergence measure, so the converged geometry meets the same tolerance.
+// When the residual grows (a step that left the region where the secant model holds) the
+// history restarts. Storage is allocated once, at construction (no allocation per sweep).
+class AndersonMixing {
+ public:
+  AndersonMixing(Eigen::Index n, int depth);
+  // x: present iterate, g: its image G(x), out: next iterate (may alias neither).
+  void step(const double* x, const double* g, double beta, double* out);
+
+ private:
+  int depth_, stored_ = 0, next_ = 0;
+  Eigen::MatrixXd dF_, dG_;
+  Eigen::VectorXd f_, f_last_, g_last_;
+  double norm_last_ = 0.0;
+  bool have_last_ = false;
+};
 
 // Adds the seconds since construction to `total` on destruction (the Biot-Savart share the
 // benchmarks print; two clock reads per kernel call).

@@ -97,6 +97,11 @@ struct WakeOptions {
   int free_iterations = 150;
   double free_relaxation = unset;
   double free_tolerance = 5e-4;
+  // relaxation: sweeps per geometry update before the circulation is re-solved on the partly
+  // relaxed geometry (0: relax each geometry to free_tolerance first), and the depth of the
+  // Anderson mixing of the sweeps (0: the seed's plain relaxation by omega).
+  int free_sweeps_per_update = 6;
+  int free_anderson_depth = 5;
   // age_integration: m revolutions of distorted wake (0: until the wake is 2 R behind), the
   // near-element radius of the near / far economy, boundary updating (front and rear, sides)
   // and general updating intervals in wake age.
@@ -250,6 +255,16 @@ void visit_fields(WakeOptions& o, V& v) {
   v.number("free_tolerance", o.free_tolerance,
            {.doc = "rms node change / R", .cross = "`free_wake`: > 0",
             .note = "per sweep; successive geometry updates must agree to 5 times this"});
+  v.integer("free_sweeps_per_update", o.free_sweeps_per_update,
+            {.doc = "relaxation sweeps before the circulation is re-solved (0: converge first)",
+             .cross = "`free_wake`: 0 to `free_iterations`",
+             .note = "`relaxation`: the geometry and the circulation converge together; the "
+                     "sweeps of one geometry still stop at `free_iterations`"});
+  v.integer("free_anderson_depth", o.free_anderson_depth,
+            {.doc = "Anderson mixing depth of the relaxation sweeps (0: plain relaxation)",
+             .cross = "`free_wake`: 0 to 20",
+             .note = "`relaxation`: the next geometry from the last depth + 1 sweeps; the "
+                     "tolerance still applies to the plain sweep's node change"});
   v.integer("free_turns", o.free_turns,
             {.doc = "revolutions of distorted wake (0: automatic), at most inflow.wake.turns",
              .cross = "`free_wake`: 0 to `turns`",

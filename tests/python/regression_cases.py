@@ -98,6 +98,16 @@ CASES["elastic/gimballed"] = (_elastic("gimballed", modes=2), True)
 # wake_fidelity_before_after.md); the rest stay on summaries_before.json.
 WAKE_FIDELITY_CASES = [name for name in CASES if "wake" in name or "prescribed" in name]
 
+# The cases the coupled free-wake iteration changes (issue 15, the timing target): the relaxation
+# solver's sweeps are Anderson-mixed (inflow.wake.free_anderson_depth) and the circulation is
+# re-solved every free_sweeps_per_update sweeps instead of on each fully relaxed geometry. The
+# converged geometry meets the same tolerances along another iteration path, so the summaries
+# move within the free-wake tolerance (free_tolerance 5e-4 R rms node change), not bit for bit.
+# Reference summaries_free_wake_coupling.json (`--free-wake-coupling`; table
+# free_wake_coupling_before_after.md against summaries_wake_fidelity.json).
+FREE_WAKE_COUPLING_CASES = [name for name in CASES
+                            if "free_wake" in name and "age_integration" not in name]
+
 
 def summary(name: str) -> dict[str, Any]:
     make, trim = CASES[name]
@@ -136,6 +146,16 @@ WAKE_FIDELITY_NOTE = [
     "inboard sheet carries the bound circulation (docs/theory/wake-fidelity.md)."]
 
 
+FREE_WAKE_COUPLING_NOTE = [
+    "# Free-wake (relaxation) summaries before and after the coupled free-wake iteration", "",
+    "Written by `python tests/python/regression_cases.py --free-wake-coupling`; before: "
+    "tests/data/regression/summaries_wake_fidelity.json; after: "
+    "summaries_free_wake_coupling.json. The reason is in regression_cases.py "
+    "(FREE_WAKE_COUPLING_CASES): the relaxation sweeps are Anderson-mixed and the circulation "
+    "is re-solved every inflow.wake.free_sweeps_per_update sweeps; the solution meets the same "
+    "tolerances along another iteration path (docs/theory/free-wake.md, Coupling)."]
+
+
 def table(before_path: str, out_path: str, names: list[str] | None = None,
           note: list[str] | None = None) -> None:
     """Markdown table: each case's key values before and after, and the largest relative
@@ -159,6 +179,11 @@ if __name__ == "__main__":
     here = Path(__file__).parents[1] / "data" / "regression"
     if sys.argv[1] == "--table":
         table(str(here / "summaries_before.json"), str(here / "before_after.md"))
+    elif sys.argv[1] == "--free-wake-coupling":
+        main(str(here / "summaries_free_wake_coupling.json"), FREE_WAKE_COUPLING_CASES)
+        table(str(here / "summaries_wake_fidelity.json"),
+              str(here / "free_wake_coupling_before_after.md"), FREE_WAKE_COUPLING_CASES,
+              FREE_WAKE_COUPLING_NOTE)
     elif sys.argv[1] == "--wake-fidelity":
         main(str(here / "summaries_wake_fidelity.json"), WAKE_FIDELITY_CASES)
         table(str(here / "summaries_before.json"), str(here / "wake_fidelity_before_after.md"),

@@ -77,3 +77,23 @@ def test_frozen_geometry_is_computed_once_and_held(free):
     assert frozen.info.free_wake_iterations == 0
     coupled = free[(0.15, "relaxation")].summary()["beta1s_deg"]
     assert frozen.summary()["beta1s_deg"] == pytest.approx(coupled, abs=0.05)
+
+
+@pytest.mark.parametrize("mu", (0.05, 0.15))
+def test_coupled_relaxation_reaches_the_solution_of_relaxing_each_geometry_first(free, mu):
+    # The defaults (Anderson-mixed sweeps, inflow.wake.free_anderson_depth = 5; the circulation
+    # re-solved every free_sweeps_per_update = 6 sweeps) against the seed's plain relaxation of
+    # each geometry to free_tolerance before the circulation is re-solved: another iteration
+    # path to the same converged solution. Both stop at the same tolerances (5e-4 R rms node
+    # change), so they agree to the error those tolerances leave: measured at mu = 0.15 3e-4
+    # deg in collective and 1e-3 deg in beta_1s against each other (mu = 0.05: 8e-4, 4e-3 deg),
+    # and 1e-4 / 4e-4 deg against a solution to a 25 times tighter free_tolerance. Bound: 0.01
+    # deg, and 2e-3 relative in the power (C_T is the trim's target, held by both to the trim
+    # tolerance).
+    plain = trim(mu, **{"inflow.model": "free_wake", "inflow.wake.free_anderson_depth": 0,
+                        "inflow.wake.free_sweeps_per_update": 0})
+    assert plain.converged, plain.trim_info.message
+    a, b = free[(mu, "relaxation")].summary(), plain.summary()
+    for key in ("collective_deg", "cyclic_sin_deg", "beta1s_deg", "beta0_deg"):
+        assert a[key] == pytest.approx(b[key], abs=0.01), key
+    assert a["CP"] == pytest.approx(b["CP"], rel=2e-3)

@@ -11,7 +11,10 @@ A future change that alters an iteration path may widen this to the trim toleran
 cases it affects, with the reason. The wake-fidelity issue (15) changed the vortex-wake cases on
 purpose (reasons: regression_cases.WAKE_FIDELITY_CASES); they are held to the same tolerance
 against tests/data/regression/summaries_wake_fidelity.json (before and after:
-wake_fidelity_before_after.md), every other case to summaries_before.json.
+wake_fidelity_before_after.md), every other case to summaries_before.json. The coupled
+free-wake iteration (relaxation cases: regression_cases.FREE_WAKE_COUPLING_CASES) moved those
+within the free-wake tolerance; they are held to summaries_free_wake_coupling.json
+(free_wake_coupling_before_after.md).
 The table of every value before and after is tests/data/regression/before_after.md
 (regenerate: `python tests/python/regression_cases.py --table`).
 """
@@ -23,13 +26,17 @@ import math
 from pathlib import Path
 
 import pytest
-from regression_cases import CASES, WAKE_FIDELITY_CASES, summary
+from regression_cases import CASES, FREE_WAKE_COUPLING_CASES, WAKE_FIDELITY_CASES, summary
 
 _HERE = Path(__file__).parents[1] / "data" / "regression"
 BEFORE = json.loads((_HERE / "summaries_before.json").read_text())
 _WAKE_FIDELITY = json.loads((_HERE / "summaries_wake_fidelity.json").read_text())
 assert set(_WAKE_FIDELITY) == set(WAKE_FIDELITY_CASES), "regenerate: regression_cases.py --wake-fidelity"
 BEFORE.update(_WAKE_FIDELITY)
+_COUPLING = json.loads((_HERE / "summaries_free_wake_coupling.json").read_text())
+assert set(_COUPLING) == set(FREE_WAKE_COUPLING_CASES), \
+    "regenerate: regression_cases.py --free-wake-coupling"
+BEFORE.update(_COUPLING)
 
 # Keys that are not results of the analysis (or are counts compared separately).
 _IGNORED = {"name"}

@@ -5,9 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "core/wake/free_wake.hpp"
+#include "core/wake/free_wake_detail.hpp"
 
 namespace rotorcraft::wake {
 namespace {
@@ -98,12 +102,86 @@ TEST(FreeWakeHover, ConvergesToADescendingContractingHelix) {
               "far K2 %.4f\n", r.iterations, r_passage, z_passage, z_turn, r.far_K2);
 }
 
+TEST(AndersonMixing, ReachesTheFixedPointOfALinearMapInFewerSteps) {
+  // x = G(x) = A x + b, A symmetric with eigenvalues spread over [0, 0.95] (a slow contraction,
+  // as the relaxation of a hover wake is): the plain relaxation by beta = 0.5 contracts by
+  // 1 - 0.5 (1 - 0.95) = 0.975 per step at worst; Anderson mixing of depth 5 must reach the
+  // exact fixed point (A - I)^{-1}(-b) to 1e-9 in well under half as many steps.
+  const int n = 40;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(n, n);
+  for (int i = 0; i < n; ++i)  // a fixed orthogonal matrix: products of Givens rotations
+    for (int j = i + 1; j < n; j += 7) {
+      const double c = std::cos(0.3 * (i + j)), s = std::sin(0.3 * (i + j));
+      const Eigen::VectorXd qi = Q.col(i), qj = Q.col(j);
+      Q.col(i) = c * qi - s * qj;
+      Q.col(j) = s * qi + c * qj;
+    }
+  Eigen::VectorXd eig(n);
+  for (int i = 0; i < n; ++i) eig[i] = 0.95 * i / (n - 1.0);
+  const Eigen::MatrixXd A = Q * eig.asDiagonal() * Q.transpose();
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = std::sin(1.0 + i);
+  const Eigen::VectorXd exact = (Eigen::MatrixXd::Identity(n, n) - A).lu().solve(b);
+  auto steps_to_converge = [&](int depth) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), g(n), next(n);
+    std::optional<detail::AndersonMixing> mixing;
+    if (depth > 0) mixing.emplace(n, depth);
+    for (int k = 1; k <= 2000; ++k) {
+      g = A * x + b;
+      if ((g - x).norm() < 1e-11) {
+        EXPECT_LT((x - exact).norm(), 1e-9) << depth;
+        return k;
+      }
+      if (mixing) mixing->step(x.data(), g.data(), 0.5, next.data());
+      else next = x + 0.5 * (g - x);
+      x = next;
+    }
+    return 2001;
+  };
+  const int plain = steps_to_converge(0), mixed = steps_to_converge(5);
+  EXPECT_LT(plain, 2001);
+  EXPECT_LT(mixed, plain / 2) << plain;
+  std::printf("linear fixed point to 1e-11: plain relaxation %d steps, Anderson(5) %d\n", plain,
+              mixed);
+}
+
+TEST(FreeWakeHover, AndersonMixingConvergesToTheSameGeometryInFewerSweeps) {
+  // The hover wake of ConvergesToADescendingContractingHelix, relaxed plainly and with the
+  // case default depth 5, both to a tolerance 10x tighter than the default (5e-5 R): the two
+  // geometries must agree to twice that tolerance (rms; measured 2.2e-5 R), with fewer sweeps
+  // mixed.
+  LatticeOptions o = rotor_wake(0.0, 0.05);
+  o.far_model = FarModel::cylinder;
+  o.far_turns = 20;
+  const std::vector<double> gamma(o.azimuth_steps, 0.03);
+  FreeWakeOptions plain;
+  plain.tolerance = 5e-5;
+  plain.max_iterations = 400;
+  FreeWakeOptions mixed = plain;
+  mixed.anderson_depth = 5;
+  const FreeWakeResult a = relax_tip_vortex(o, gamma, plain);
+  const FreeWakeResult b = relax_tip_vortex(o, gamma, mixed);
+  ASSERT_EQ(a.status, SolverStatus::converged);
+  ASSERT_EQ(b.status, SolverStatus::converged);
+  double d2 = 0;
+  for (std::size_t i = 0; i < a.nodes->size(); ++i)
+    for (int c = 0; c < 3; ++c) d2 += std::pow((*a.nodes)[i][c] - (*b.nodes)[i][c], 2);
+  const double rms = std::sqrt(d2 / a.nodes->size());
+  EXPECT_LT(rms, 1e-4);
+  EXPECT_LT(b.iterations, a.iterations);
+  std::printf("hover relaxation to 5e-5 R: plain %d sweeps, Anderson(5) %d, rms difference "
+              "%.1e R\n", a.iterations, b.iterations, rms);
+}
+
 TEST(FreeWake, RejectsBadOptions) {
   const LatticeOptions o = rotor_wake(0.1, 0.03);
   FreeWakeOptions opt;
   opt.relaxation = 0.0;
   EXPECT_THROW(relax_tip_vortex(o, std::vector<double>(24, 0.0), opt), std::invalid_argument);
   EXPECT_THROW(relax_tip_vortex(o, std::vector<double>(5, 0.0), {}), std::invalid_argument);
+  FreeWakeOptions deep;
+  deep.anderson_depth = 21;
+  EXPECT_THROW(relax_tip_vortex(o, std::vector<double>(24, 0.0), deep), std::invalid_argument);
 }
 
 }  // namespace
