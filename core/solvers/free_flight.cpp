@@ -311,8 +311,28 @@ AircraftSolution solve_aircraft(const AircraftProblem& p, bool trimmed, const Mo
     if (k < stages)
       for (std::size_t i = 0; i < R; ++i)
         models[i] = k < per_rotor[i].size() ? per_rotor[i][k] : nullptr;
-    AircraftModel model(p, models);
     const std::string name = stage_name(models, p);
+    if (k == 0 && p.power_available > 0) {
+      // Power-limited: first the trim at the given flight-path angle (six equations), then the
+      // seventh variable from there. The power is nearly linear in the flight-path angle
+      // (W V sin gamma), but from untrimmed controls the seven-variable Newton wanders: the
+      // power row couples every control, and its steps leave the range of the attitudes.
+      AircraftProblem fixed_path = p;
+      fixed_path.power_available = 0.0;
+      AircraftModel model(fixed_path, models);
+      FreeFlightSystem system(model, x.head(6), name);
+      TrimInfo t = newton_trim(trim_problem(fixed_path), system, monitor, nullptr);
+      reports.push_back(name + ", flight-path angle held: " + to_string(t.status) + " in " +
+                        std::to_string(t.iterations) + " iterations");
+      if (t.status != SolverStatus::converged) {
+        t.message = "free-flight trim at the start flight-path angle (" + name +
+                    ") failed before the power-limited trim: " + t.message;
+        t.stages = reports;
+        return finish(fixed_path, model, system, std::move(t));
+      }
+      x.head(6) = system.last_variables();
+    }
+    AircraftModel model(p, models);
     FreeFlightSystem system(model, x, name);
     TrimInfo t = newton_trim(problem, system, monitor, D.size() ? &D : nullptr);
     reports.push_back(name + ": " + to_string(t.status) + " in " + std::to_string(t.iterations) +
