@@ -38,6 +38,8 @@ __all__ = [
     "fan_plot",
     "figure_of_merit",
     "flapping_vs_advance_ratio",
+    "aircraft_trim_vs_speed",
+    "power_required",
     "inflow_disk",
     "performance",
     "root_locus",
@@ -71,6 +73,14 @@ _LABELS = {
     "rotor.rpm": "rotor speed (rpm)",
     "rotor.omega": r"rotor speed $\Omega$ (rad/s)",
     "rotor.tip_speed": r"tip speed $\Omega R$ (m/s)",
+    "speed_m_s": "speed V (m/s)",
+    "power_W": "power (kW)",
+    "collective_stick_deg": "collective stick (deg)",
+    "lateral_stick_deg": "lateral stick (deg)",
+    "longitudinal_stick_deg": "longitudinal stick (deg)",
+    "pedal_deg": "pedal (deg)",
+    "pitch_attitude_deg": r"pitch attitude $\theta$ (deg)",
+    "roll_attitude_deg": r"roll attitude $\phi$ (deg)",
 }
 # Short symbols for legends ("mu = 0.1").
 _SYMBOLS = {
@@ -457,6 +467,109 @@ def flapping_vs_advance_ratio(data: Any, ax: Any = None, *, by: str | None = Non
 
 
 # Disk maps ----------------------------------------------------------------------------------
+
+
+# Aircraft (free-flight trim) against speed -----------------------------------------------------
+
+
+def _speed_axis(data: Any) -> tuple[str, str | None]:
+    """x variable and line dimension of an aircraft sweep: the swept operating.speed, or the
+    summary's speed_m_s along the swept dimension (a sweep of operating.advance_ratio)."""
+    if _is_dataset(data):
+        if "operating.speed" in data.dims:
+            return "operating.speed", "operating.speed"
+        dims = [str(d) for d in data.dims]
+        return "speed_m_s", dims[0] if len(dims) == 1 else None
+    return "speed_m_s", None
+
+
+def _aircraft_rotors(data: Any) -> list[str]:
+    """Rotor names of an aircraft result: the prefixes of its '<rotor>.power_W' keys."""
+    names = (list(map(str, data.variables)) if _is_dataset(data)
+             else list(next(iter(data.values()) if isinstance(data, Mapping) else data)
+                       [0].summary()))
+    return [n[: -len(".power_W")] for n in names if n.endswith(".power_W")]
+
+
+def power_required(data: Any, ax: Any = None, *, per_rotor: bool = True, by: str | None = None,
+                   unconverged: str = "hollow", title: str | None = None) -> Any:
+    """Power required against flight speed (the power bucket) of free-flight trims: the total
+    shaft power ``power_W`` and, with ``per_rotor``, each rotor's ``<rotor>.power_W`` (kW).
+
+    Args:
+        data: an ``xarray.Dataset`` from ``rc.sweep`` of an aircraft case (trim.type
+            free_flight) over ``operating.speed`` (or over ``operating.advance_ratio``: x is
+            then the summary's ``speed_m_s``), or a list of aircraft solutions / dict label ->
+            list.
+        ax: None: a new figure.
+        per_rotor: also each rotor's power (dashed).
+        by: the dimension with one line per value (e.g. a swept gross weight).
+        unconverged: ``"hollow"`` (default) or ``"omit"``, as :func:`performance`.
+        title: axes title.
+
+    Returns:
+        the Axes.
+    """
+    _check_unconverged(unconverged)
+    x, along = _speed_axis(data)
+    rotors = _aircraft_rotors(data) if per_rotor else []
+    names = ["power_W"] + [f"{r}.power_W" for r in rotors]
+    lines = _lines(data, x, names, along, by)
+    ax = _new_axes(ax)
+    for i, line in enumerate(lines):
+        for j, name in enumerate(names):
+            label = "total" if j == 0 else rotors[j - 1]
+            if line.label:
+                label = f"{label}, {line.label}"
+            _draw(ax, line.x, line.y[name] / 1000.0, line.converged, label, unconverged,
+                  color=f"C{j}", ls=("-", "--", ":", "-.")[i % 4], sort=True)
+    ax.set_xlabel(_label(x))
+    ax.set_ylabel(_label("power_W"))
+    _finish(ax, True, _hollow(lines, unconverged), title)
+    return ax
+
+
+AIRCRAFT_TRIM_KEYS = ("collective_stick_deg", "longitudinal_stick_deg", "lateral_stick_deg",
+                      "pedal_deg", "pitch_attitude_deg", "roll_attitude_deg")
+"""The panels of :func:`aircraft_trim_vs_speed`: the pilot controls and the attitudes."""
+
+
+def aircraft_trim_vs_speed(data: Any, *, by: str | None = None, keys: Sequence[str] =
+                           AIRCRAFT_TRIM_KEYS, unconverged: str = "hollow",
+                           title: str | None = None) -> Any:
+    """Free-flight trim against flight speed: the pilot controls (collective, longitudinal and
+    lateral stick, pedal) and the pitch and roll attitudes, one panel each (deg).
+
+    Args:
+        data: as :func:`power_required`.
+        by: the dimension with one line per value.
+        keys: the summary keys, one panel each (default ``AIRCRAFT_TRIM_KEYS``).
+        unconverged: ``"hollow"`` (default) or ``"omit"``.
+        title: figure title.
+
+    Returns:
+        the Figure.
+    """
+    _check_unconverged(unconverged)
+    plt = _plt()
+    x, along = _speed_axis(data)
+    lines = _lines(data, x, list(keys), along, by)
+    cols = min(3, len(keys))
+    rows = math.ceil(len(keys) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.2 * rows), sharex=True,
+                             layout="constrained", squeeze=False)
+    for j, (key, a) in enumerate(zip(keys, axes.ravel())):
+        for line in lines:
+            _draw(a, line.x, line.y[key], line.converged, line.label, unconverged, sort=True)
+        a.set_xlabel(_label(x))
+        a.set_ylabel(_label(key))
+        _finish(a, j == 0 and any(line.label for line in lines),
+                j == 0 and _hollow(lines, unconverged), None)
+    for a in axes.ravel()[len(keys):]:
+        a.set_visible(False)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    return fig
 
 
 def _rotation_sign(solution: Any) -> int:

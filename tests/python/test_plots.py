@@ -262,3 +262,34 @@ def test_fan_plot(tmp_path):
     _check_png(ax.figure, tmp_path / "fan.png")
     with pytest.raises(ValueError, match="rc.fan_plot"):
         rc.plots.fan_plot([1, 2, 3])
+
+
+@pytest.fixture(scope="module")
+def aircraft_sweep():
+    pytest.importorskip("xarray")
+    return rc.sweep(rc.examples.load("uh60a"), {"operating.speed": [5.0, 25.0, 45.0, 65.0]},
+                    progress=False)
+
+
+def test_power_required_draws_the_total_and_each_rotor(aircraft_sweep, tmp_path):
+    ax = rc.plots.power_required(aircraft_sweep)
+    labels = [ln.get_label() for ln in ax.get_lines()]
+    assert labels[:3] == ["total", "main", "tail"]
+    total = ax.get_lines()[0]
+    # Plotted in kW, in order of speed, equal to the sweep's values.
+    np.testing.assert_allclose(total.get_xdata(), [5.0, 25.0, 45.0, 65.0])
+    np.testing.assert_allclose(total.get_ydata(), aircraft_sweep["power_W"].values / 1000.0)
+    # The power bucket: the least power is between hover and the highest speed.
+    assert 0 < int(np.argmin(total.get_ydata())) < 3
+    _check_png(ax.figure, tmp_path / "power.png")
+
+
+def test_aircraft_trim_vs_speed_panels(aircraft_sweep, tmp_path):
+    fig = rc.plots.aircraft_trim_vs_speed(aircraft_sweep)
+    axes = [a for a in fig.axes if a.get_visible()]
+    assert [a.get_ylabel() for a in axes] == [
+        "collective stick (deg)", "longitudinal stick (deg)", "lateral stick (deg)",
+        "pedal (deg)", r"pitch attitude $\theta$ (deg)", r"roll attitude $\phi$ (deg)"]
+    np.testing.assert_allclose(axes[4].get_lines()[0].get_ydata(),
+                               aircraft_sweep["pitch_attitude_deg"].values)
+    _check_png(fig, tmp_path / "trim.png")
