@@ -98,6 +98,21 @@ solvers::AircraftProblem aircraft_problem(const Case& c) {
     ar.shaft_from_body = solvers::shaft_from_body(r.installation.shaft_tilt_deg * deg,
                                                    r.installation.shaft_cant_deg * deg);
     ar.mirror = r.rotation == Rotation::clockwise ? -1.0 : 1.0;
+    const auto& K = r.installation.interference;
+    const std::string kk = k + ".installation.interference";
+    if (!K.empty()) {
+      if (K.size() != models.rotors.size())
+        fail(kk, std::to_string(K.size()) + " values",
+             "one K per rotor of `rotors` (" + std::to_string(models.rotors.size()) +
+                 "), this rotor's own 0");
+      for (std::size_t j = 0; j < K.size(); ++j) {
+        if (!(std::isfinite(K[j]) && K[j] >= 0.0 && K[j] <= 2.5))
+          fail(index_key(kk, j), text(K[j]), "0 <= K <= 2.5 (2: a fully developed wake)");
+        if (j == i && K[j] != 0.0)
+          fail(index_key(kk, j), text(K[j]), "0: a rotor's own induced velocity is its inflow");
+      }
+    }
+    ar.interference = K;
     placement.push_back({ar.hub.x(), ar.hub.y(), r.installation.shaft_cant_deg * deg, ar.mirror,
                          ar.radius});
     p.rotors.push_back(std::move(ar));

@@ -107,6 +107,9 @@ struct InstallationOptions {
   double shaft_tilt_deg = 0.0;   // aft tilt of the shaft from the body -z axis
   double shaft_cant_deg = 0.0;   // lateral tilt of the shaft, to the right
   double speed_ratio = 1.0;      // rotor speed / the aircraft's reference rotor speed
+  // Rotor-rotor interference (seed Part II section 1.2): K_ij of each rotor j's mean induced
+  // velocity at this hub, one per rotor of `rotors` (this rotor's own 0); empty: none.
+  std::vector<double> interference;
 };
 
 // One blade that differs from the others (case key rotor.blade_variations): its number 1..N and
@@ -345,6 +348,15 @@ void visit_fields(InstallationOptions& o, V& v) {
             .note = "the rotor's own `tip_speed`, `rpm` or `omega` give its speed in the "
                     "analysis today; the aircraft model (free-flight trim) will scale the "
                     "reference rotor speed by this ratio"});
+  v.number_list("interference", o.interference,
+                {.doc = "K of each rotor's induced velocity at this hub",
+                 .cross = "one per rotor of `rotors`, 0 to 2.5, this rotor's own 0",
+                 .note = "rotor-rotor interference (free-flight trim): rotor j's mean induced "
+                         "velocity K C lambda_j Omega_j R_j along its shaft is added to the "
+                         "flow at this hub, C = 1 / max(1, 1 + l) from the distance to j's wake "
+                         "boundary (as for the airframe); e.g. a tandem's rear rotor in the "
+                         "front rotor's wake, a coaxial's lower rotor (K up to 2: the fully "
+                         "developed wake); not given: none"});
 }
 
 template <class V>

@@ -59,6 +59,7 @@ class AircraftModel {
                                               stage_models)
       : p_(p) {
     for (std::size_t i = 0; i < p.rotors.size(); ++i) {
+      for (double k : p.rotors[i].interference) has_interference_ = has_interference_ || k != 0.0;
       RotorProblem rp = p.rotors[i].problem;
       if (!stage_models.empty() && stage_models[i]) rp.inflow = stage_models[i];
       solvers_.push_back(std::make_unique<RotorSolver>(std::move(rp)));
@@ -99,39 +100,79 @@ class AircraftModel {
     // Rotors: the air's velocity at each hub in its analysis frame, solved at its controls.
     s.rotor_loads.resize(R);
     e.info.status = SolverStatus::converged;
-    for (std::size_t i = 0; i < R; ++i) {
-      const AircraftRotor& ar = p_.rotors[i];
-      const Eigen::Matrix3d& S = ar.shaft_from_body;
-      const double OR = ar.omega * ar.radius, m = ar.mirror;
-      const Eigen::Vector3d air = S * (-(V + w.cross(ar.hub)));  // air relative to the hub
-      const Eigen::Vector3d rate = S * w;
-      const Eigen::Vector3d g_shaft = S * k_earth;
-      OperatingPoint op;
-      op.controls.theta0 = s.controls[3 * i];
-      op.controls.theta1c = s.controls[3 * i + 1];
-      op.controls.theta1s = s.controls[3 * i + 2];
-      op.shaft_angle = std::atan2(-g_shaft.x(), -g_shaft.z());
-      op.hub = HubCondition{air.x() / OR, -m * air.y() / OR, -air.z() / OR,
-                                     m * rate.x() / ar.omega, rate.y() / ar.omega};
-      const SolveInfo si = solvers_[i]->solve(op, monitor);
-      if (si.status != SolverStatus::converged && e.info.status == SolverStatus::converged) {
-        e.info = si;
-        e.info.message = ar.name + " rotor: " + si.message;
+    // Rotor-rotor interference (seed section 1.2): rotor j's mean induced velocity, K_ij C_ij
+    // v_j down its shaft, in the flow at hub i. The rotors' induced velocities depend on each
+    // other: a fixed point, iterated here over the rotor solutions (Gauss-Seidel, each rotor
+    // warm-started) until they change by less than 1e-9 Omega R, so that the trim sees a
+    // function of its variables alone.
+    std::vector<double> v_induced = last_induced_;
+    v_induced.resize(R, 0.0);
+    auto interference_at = [&](std::size_t i) {
+      Eigen::Vector3d u = Eigen::Vector3d::Zero();
+      const auto& K = p_.rotors[i].interference;
+      for (std::size_t j = 0; j < R && j < K.size(); ++j) {
+        if (K[j] == 0.0 || j == i) continue;
+        const AircraftRotor& aj = p_.rotors[j];
+        const Eigen::Vector3d up_j = aj.shaft_from_body.row(2).transpose();
+        const Eigen::Vector3d wake = -(V + w.cross(aj.hub)) - v_induced[j] * up_j;
+        const double c = wake_interference_factor(p_.rotors[i].hub, aj.hub, wake, aj.radius);
+        u -= K[j] * c * v_induced[j] * up_j;
       }
-      e.info.free_wake_iterations += si.free_wake_iterations;
-      const auto& L = solvers_[i]->mean_loads();
-      const double Fs = p_.density * pi * ar.radius * ar.radius * OR * OR;
-      const Eigen::Vector3d F_shaft(Fs * L.CH, m * Fs * L.CY, Fs * L.CT);
-      const Eigen::Vector3d M_shaft(m * Fs * ar.radius * L.CMx, Fs * ar.radius * L.CMy,
-                                    -m * Fs * ar.radius * L.CQ);
-      RotorLoads& rl = s.rotor_loads[i];
-      rl.name = ar.name;
-      rl.loads.force = S.transpose() * F_shaft;
-      rl.loads.moment = S.transpose() * M_shaft + ar.hub.cross(rl.loads.force);
-      rl.power = Fs * OR * L.CQ;
-      rl.induced_velocity = solvers_[i]->inflow().lambda_i * OR;
-      rl.up = S.row(2).transpose();
+      return u;
+    };
+    const int passes = has_interference_ ? max_interference_passes : 1;
+    for (int pass = 1; pass <= passes; ++pass) {
+      double change = 0.0;
+      e.info.status = SolverStatus::converged;  // this pass's rotor solutions
+      e.info.message.clear();
+      for (std::size_t i = 0; i < R; ++i) {
+        const AircraftRotor& ar = p_.rotors[i];
+        const Eigen::Matrix3d& S = ar.shaft_from_body;
+        const double OR = ar.omega * ar.radius, m = ar.mirror;
+        const Eigen::Vector3d interference = interference_at(i);
+        // The air relative to the hub, with the other rotors' induced velocity.
+        const Eigen::Vector3d air = S * (-(V + w.cross(ar.hub)) + interference);
+        const Eigen::Vector3d rate = S * w;
+        const Eigen::Vector3d g_shaft = S * k_earth;
+        OperatingPoint op;
+        op.controls.theta0 = s.controls[3 * i];
+        op.controls.theta1c = s.controls[3 * i + 1];
+        op.controls.theta1s = s.controls[3 * i + 2];
+        op.shaft_angle = std::atan2(-g_shaft.x(), -g_shaft.z());
+        op.hub = HubCondition{air.x() / OR, -m * air.y() / OR, -air.z() / OR,
+                                       m * rate.x() / ar.omega, rate.y() / ar.omega};
+        const SolveInfo si = solvers_[i]->solve(op, monitor);
+        if (si.status != SolverStatus::converged && e.info.status == SolverStatus::converged) {
+          e.info = si;
+          e.info.message = ar.name + " rotor: " + si.message;
+        }
+        e.info.free_wake_iterations += si.free_wake_iterations;
+        const auto& L = solvers_[i]->mean_loads();
+        const double Fs = p_.density * pi * ar.radius * ar.radius * OR * OR;
+        const Eigen::Vector3d F_shaft(Fs * L.CH, m * Fs * L.CY, Fs * L.CT);
+        const Eigen::Vector3d M_shaft(m * Fs * ar.radius * L.CMx, Fs * ar.radius * L.CMy,
+                                      -m * Fs * ar.radius * L.CQ);
+        RotorLoads& rl = s.rotor_loads[i];
+        rl.name = ar.name;
+        rl.loads.force = S.transpose() * F_shaft;
+        rl.loads.moment = S.transpose() * M_shaft + ar.hub.cross(rl.loads.force);
+        rl.power = Fs * OR * L.CQ;
+        rl.induced_velocity = solvers_[i]->inflow().lambda_i * OR;
+        rl.up = S.row(2).transpose();
+        rl.interference_velocity = interference;
+        rl.interference_power = Fs * L.CT * (-interference.dot(rl.up));
+        change = std::max(change, std::abs(rl.induced_velocity - v_induced[i]) / OR);
+        v_induced[i] = rl.induced_velocity;
+      }
+      if (!has_interference_ || change < 1e-9) break;
+      if (pass == passes && e.info.status == SolverStatus::converged) {
+        e.info.status = SolverStatus::max_iterations;
+        e.info.message = "rotor-rotor interference: the rotors' induced velocities did not settle "
+                         "in " + std::to_string(passes) + " passes (last change " +
+                         std::to_string(change) + " Omega R)";
+      }
     }
+    last_induced_ = v_induced;
 
     // Airframe: the velocity of each component relative to the air, the rotors' induced
     // velocity (down each shaft, K C lambda_i Omega R) subtracted from the air's.
@@ -199,8 +240,11 @@ class AircraftModel {
   }
 
  private:
+  static constexpr int max_interference_passes = 30;
   const AircraftProblem& p_;
   std::vector<std::unique_ptr<RotorSolver>> solvers_;
+  bool has_interference_ = false;
+  std::vector<double> last_induced_;  // the rotors' induced velocities of the last evaluation
 };
 
 class FreeFlightSystem final : public TrimSystem {

@@ -45,6 +45,8 @@ struct AircraftRotor {
   Eigen::Matrix3d shaft_from_body = Eigen::Matrix3d::Identity();
   double radius = 1, omega = 1;  // m, rad/s
   double mirror = 1;             // -1 for a clockwise rotor (its analysis frame is mirrored)
+  // K_ij of each rotor j's mean induced velocity at this hub (empty: no interference).
+  std::vector<double> interference;
 };
 
 struct FlightState {
@@ -86,6 +88,10 @@ struct RotorLoads {
   double power = 0;            // W
   double induced_velocity = 0; // m/s, the disk-mean induced velocity (down the shaft)
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the shaft's thrust direction, body axes
+  // Rotor-rotor interference: the other rotors' induced velocity at this hub (body axes, the
+  // air's velocity, m/s), and the induced power it costs at this thrust, T (-v_int . up) (W).
+  Eigen::Vector3d interference_velocity = Eigen::Vector3d::Zero();
+  double interference_power = 0;
 };
 
 struct AircraftSolution {

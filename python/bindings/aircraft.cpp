@@ -33,7 +33,9 @@ void bind_aircraft(py::module_& m) {
       .def_readonly("loads", &RotorLoads::loads)
       .def_readonly("power", &RotorLoads::power)
       .def_readonly("induced_velocity", &RotorLoads::induced_velocity)
-      .def_readonly("up", &RotorLoads::up);
+      .def_readonly("up", &RotorLoads::up)
+      .def_readonly("interference_velocity", &RotorLoads::interference_velocity)
+      .def_readonly("interference_power", &RotorLoads::interference_power);
   py::class_<FlightState>(m, "FlightState")
       .def_readonly("speed", &FlightState::speed)
       .def_readonly("flight_path_angle", &FlightState::flight_path_angle)

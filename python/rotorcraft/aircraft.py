@@ -60,9 +60,16 @@ class AircraftSolution:
 
     # --- loads --------------------------------------------------------------------------
     def rotor_loads(self) -> dict[str, dict[str, np.ndarray]]:
-        """Each rotor's force (N) and moment about the c.g. (N m) in body axes, and power (W)."""
+        """Each rotor's force (N) and moment about the c.g. (N m) in body axes, power (W), its
+        disk-mean induced velocity (m/s, down the shaft), thrust axis (body axes), and the other
+        rotors' induced velocity at its hub (the air's, m/s) with the interference power (W)."""
         return {r.name: {"force": np.asarray(r.loads.force), "moment": np.asarray(r.loads.moment),
-                         "power": float(r.power)} for r in self._core.rotor_loads}
+                         "power": float(r.power),
+                         "induced_velocity": float(r.induced_velocity),
+                         "thrust_axis": np.asarray(r.up),
+                         "interference_velocity": np.asarray(r.interference_velocity),
+                         "interference_power": float(r.interference_power)}
+                for r in self._core.rotor_loads}
 
     def component_loads(self) -> dict[str, dict[str, Any]]:
         """Each airframe component's force and moment (body axes, about the c.g.), its local
@@ -124,8 +131,12 @@ class AircraftSolution:
             if speed > 0:
                 drag += -float(np.dot(np.asarray(comp.loads.force), v)) / speed
         out["airframe_drag_N"] = drag
+        # Rotor-rotor interference power: the induced power the other rotors' wakes cost each
+        # rotor at its thrust, T (-v_int . thrust axis) (rotors[].installation.interference).
+        out["interference_power_W"] = float(sum(rl.interference_power for rl in c.rotor_loads))
         for rl in c.rotor_loads:
             out[f"{rl.name}.power_W"] = float(rl.power)
+            out[f"{rl.name}.interference_power_W"] = float(rl.interference_power)
         for name, sol in self.rotors.items():
             for key, value in sol.summary().items():
                 if key in ("converged",):

@@ -36,6 +36,8 @@ _EXAMPLES: dict[str, str] = {
     "section 4): ground resonance with body pitch and roll (body data assumed)",
     "uh60a": "UH-60A-like single main rotor and tail rotor helicopter in free flight (GenHel "
     "geometry and inertia; airframe tables partly assumed: docs/examples/uh60a.md)",
+    "tandem": "tandem helicopter with two counter-rotating UH-60A-like rotors, rear-rotor "
+    "interference (layout, mass and interference factors assumed)",
 }
 
 
