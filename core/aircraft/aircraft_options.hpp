@@ -50,6 +50,9 @@ struct AircraftOptions {
   InertiaOptions inertia;
   Mixing mixing = Mixing::automatic;
   std::vector<double> mixing_matrix;  // T_C row-major, (3 x rotors + 5) x 5, deg per deg
+  // Tiltrotor conversion (seed section 1.1): the nacelle angle of every rotor with an
+  // installation.nacelle_pivot, from the body's forward axis up: 90 helicopter mode, 0 airplane.
+  double nacelle_angle_deg = 90.0;
 };
 
 template <class V>
@@ -71,6 +74,12 @@ void visit_fields(AircraftOptions& o, V& v) {
                  .note = "rows: (collective, cyclic_cos, cyclic_sin) of each rotor in order, then "
                          "flaperon, elevator, aileron, rudder, throttle; columns: collective "
                          "stick, lateral stick, longitudinal stick, pedal, throttle"});
+  v.number("nacelle_angle_deg", o.nacelle_angle_deg,
+           {.unit = "deg", .min = 0, .max = 95,
+            .doc = "tiltrotor nacelle angle in degrees: 90 helicopter mode, 0 airplane mode",
+            .note = "tilts every rotor that has an `installation.nacelle_pivot` about that pivot "
+                    "(the body's y axis) by nacelle - 90 deg from its installation, which is "
+                    "given in helicopter mode"});
 }
 
 // Wing-body (section 1.2): lift, drag and pitch moment against angle of attack; side force,

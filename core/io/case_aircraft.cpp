@@ -5,6 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "core/aircraft/control_mixing.hpp"
 #include "core/common/options_validate.hpp"
 #include "core/io/case_models.hpp"
@@ -66,6 +68,8 @@ solvers::AircraftProblem aircraft_problem(const Case& c) {
     fail("trim.type", to_string(c.trim.type), "the aircraft model needs trim.type: free_flight");
   if (!is_set(c.aircraft.mass))
     fail(ka + "mass", "(not given)", "a free-flight trim needs the aircraft's gross mass in kg");
+  if (!(std::isfinite(c.aircraft.mass) && c.aircraft.mass > 0))
+    fail(ka + "mass", text(c.aircraft.mass), "> 0: the aircraft's gross mass in kg");
   if (!c.trim.targets.empty() || !c.trim.variables.empty())
     fail(c.trim.targets.empty() ? "trim.variables" : "trim.targets",
          std::to_string(c.trim.targets.size()) + " target(s), " +
@@ -95,8 +99,24 @@ solvers::AircraftProblem aircraft_problem(const Case& c) {
     const double omega = models.rotors[i].rotor->omega;
     ar.omega = omega;
     ar.hub = position(r.installation.position, k + ".installation.position");
-    ar.shaft_from_body = solvers::shaft_from_body(r.installation.shaft_tilt_deg * deg,
-                                                   r.installation.shaft_cant_deg * deg);
+    double tilt = r.installation.shaft_tilt_deg;
+    if (!r.installation.nacelle_pivot.empty()) {
+      // Tiltrotor conversion: the nacelle turns forward by 90 - nacelle angle about the pivot
+      // (the body's y axis), taking the hub and the shaft with it; helicopter mode as given.
+      const Eigen::Vector3d pivot =
+          position(r.installation.nacelle_pivot, k + ".installation.nacelle_pivot");
+      const double turn = (90.0 - c.aircraft.nacelle_angle_deg) * deg;  // forward
+      tilt -= 90.0 - c.aircraft.nacelle_angle_deg;
+      if (tilt < -90.0 || tilt > 90.0)
+        fail(ka + "nacelle_angle_deg", text(c.aircraft.nacelle_angle_deg),
+             k + ".installation.shaft_tilt_deg " + text(r.installation.shaft_tilt_deg) +
+                 " plus the conversion (nacelle - 90 deg) must stay within +-90 deg");
+      // The up vector (0, 0, -1) turns toward +x: a rotation by -turn about the body's y axis.
+      const Eigen::Matrix3d Ry =
+          Eigen::AngleAxisd(-turn, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      ar.hub = pivot + Ry * (ar.hub - pivot);
+    }
+    ar.shaft_from_body = solvers::shaft_from_body(tilt * deg, r.installation.shaft_cant_deg * deg);
     ar.mirror = r.rotation == Rotation::clockwise ? -1.0 : 1.0;
     const auto& K = r.installation.interference;
     const std::string kk = k + ".installation.interference";

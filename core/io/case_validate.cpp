@@ -462,6 +462,9 @@ void validate(const Case& c) {
   }
   for (const auto& [r, k] : rotors) check_blade_inertia(r, c.environment, k);
   for (const auto& [r, k] : rotors) validate_blade_variations(r, k);
+  // The aircraft and airframe keys' own ranges (their checks across keys: case_aircraft.cpp).
+  options::validate_fields(c.aircraft, "aircraft.");
+  options::validate_fields(c.airframe, "airframe.");
   options::validate_fields(c.stability, "stability.");
   validate_stability(c.stability);
   options::validate_fields(c.support, "support.");

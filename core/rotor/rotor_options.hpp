@@ -110,6 +110,9 @@ struct InstallationOptions {
   // Rotor-rotor interference (seed Part II section 1.2): K_ij of each rotor j's mean induced
   // velocity at this hub, one per rotor of `rotors` (this rotor's own 0); empty: none.
   std::vector<double> interference;
+  // Tiltrotor: the nacelle's pivot (m, body axes); given, the rotor tilts with
+  // aircraft.nacelle_angle_deg about it (position and shaft_tilt_deg are helicopter mode's).
+  std::vector<double> nacelle_pivot;
 };
 
 // One blade that differs from the others (case key rotor.blade_variations): its number 1..N and
@@ -357,6 +360,12 @@ void visit_fields(InstallationOptions& o, V& v) {
                          "boundary (as for the airframe); e.g. a tandem's rear rotor in the "
                          "front rotor's wake, a coaxial's lower rotor (K up to 2: the fully "
                          "developed wake); not given: none"});
+  v.number_list("nacelle_pivot", o.nacelle_pivot,
+                {.unit = "m", .doc = "tiltrotor nacelle pivot [x, y, z] in body axes in m",
+                 .cross = "exactly 3 finite numbers",
+                 .note = "given: the rotor tilts about this point (about the body's y axis) with "
+                         "`aircraft.nacelle_angle_deg`; `position` and `shaft_tilt_deg` are the "
+                         "helicopter-mode (90 deg) installation; not given: a fixed rotor"});
 }
 
 template <class V>

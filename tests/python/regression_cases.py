@@ -51,7 +51,7 @@ def _elastic(hub: str, modes: int = 3, follow_trim: bool = False) -> Callable[[]
 # ground_resonance and seed_ground_resonance are stability cases (tests/python/test_stability.py,
 # notebooks/ground_resonance.ipynb).
 # uh60a: an aircraft (free flight, AircraftSolution), checked by test_aircraft_free_flight.py.
-_NOT_IN_REGRESSION = {"ground_resonance", "seed_ground_resonance", "uh60a", "tandem"}
+_NOT_IN_REGRESSION = {"ground_resonance", "seed_ground_resonance", "uh60a", "tandem", "tiltrotor"}
 
 # name -> (case builder, trim?)
 CASES: dict[str, tuple[Callable[[], dict], bool]] = {}

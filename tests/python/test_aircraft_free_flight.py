@@ -187,6 +187,7 @@ def test_untrimmed_evaluation_reports_the_residuals_by_equation():
     ({"rotors[1].installation.position": [2.0, 1.0, -1.7], "rotors[1].installation.shaft_cant_deg": 0.0},
      "rotors[1].installation.position"),
     ({"aircraft.mass": None}, "aircraft.mass"),
+    ({"aircraft.mass": -1.0}, "aircraft.mass"),
 ])
 def test_bad_configuration_names_the_key(overrides, key):
     with pytest.raises(rc.CaseError) as e:
