@@ -3,6 +3,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "core/aircraft/drive_train.hpp"
 #include "core/solvers/free_flight.hpp"
 #include "core/io/case_models.hpp"
 #include "python/bindings/bindings.hpp"
@@ -83,6 +84,47 @@ void bind_aircraft(py::module_& m) {
       py::arg("case"), py::arg("trim") = true, py::arg("progress") = py::none(),
       "Trim an aircraft case in free flight (trim=False: one evaluation at the initial controls "
       "and level attitude). progress: None or a callable(stage, iteration, residual).");
+
+  // Drive train (core/aircraft/drive_train.hpp): the linear model as a state space.
+  py::enum_<GovernorInput>(m, "GovernorInput")
+      .value("none", GovernorInput::none)
+      .value("throttle", GovernorInput::throttle)
+      .value("collective", GovernorInput::collective);
+  py::class_<Governor>(m, "Governor")
+      .def(py::init<>())
+      .def_readwrite("input", &Governor::input)
+      .def_readwrite("tau1", &Governor::tau1)
+      .def_readwrite("tau2", &Governor::tau2)
+      .def_readwrite("Kp", &Governor::Kp)
+      .def_readwrite("KI", &Governor::KI);
+  py::class_<DriveTrain>(m, "DriveTrain")
+      .def(py::init<>())
+      .def_readwrite("rotors", &DriveTrain::rotors)
+      .def_readwrite("I1", &DriveTrain::I1)
+      .def_readwrite("I2", &DriveTrain::I2)
+      .def_readwrite("IE", &DriveTrain::IE)
+      .def_readwrite("rE", &DriveTrain::rE)
+      .def_readwrite("g", &DriveTrain::g)
+      .def_readwrite("KL", &DriveTrain::KL)
+      .def_readwrite("KE", &DriveTrain::KE)
+      .def_readwrite("Q_Omega", &DriveTrain::Q_Omega)
+      .def_readwrite("Q_t", &DriveTrain::Q_t)
+      .def_readwrite("dQ1_dOmega", &DriveTrain::dQ1_dOmega)
+      .def_readwrite("dQ2_dOmega", &DriveTrain::dQ2_dOmega)
+      .def_readwrite("dQ1_dtheta", &DriveTrain::dQ1_dtheta)
+      .def_readwrite("dQ2_dtheta", &DriveTrain::dQ2_dtheta)
+      .def_readwrite("governor", &DriveTrain::governor);
+  py::class_<StateSpace>(m, "StateSpace")
+      .def_readonly("A", &StateSpace::A)
+      .def_readonly("B", &StateSpace::B)
+      .def_readonly("C", &StateSpace::C)
+      .def_readonly("D", &StateSpace::D)
+      .def_readonly("states", &StateSpace::states)
+      .def_readonly("inputs", &StateSpace::inputs)
+      .def_readonly("outputs", &StateSpace::outputs);
+  m.def("drive_train_state_space", &drive_train_state_space, py::arg("drive_train"),
+        "The drive train's linear model x' = A x + B u, y = C x + D u (InputError naming a "
+        "non-physical parameter).");
 }
 
 }  // namespace rotorcraft::bindings

@@ -18,6 +18,7 @@ from . import _core as _core
 from . import examples, wake
 from .analysis import solve, trim
 from .case import Case, CaseError, load_case
+from .drive_train import DriveTrainModel, drive_train
 from .modes import BladeModes, fan_plot, modes
 from .solution import Solution
 from .stability import StabilityResult, stability
@@ -33,9 +34,11 @@ __all__ = [
     "BladeModes",
     "Case",
     "CaseError",
+    "DriveTrainModel",
     "Solution",
     "StabilityResult",
     "__version__",
+    "drive_train",
     "examples",
     "fan_plot",
     "load_case",
