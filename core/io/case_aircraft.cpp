@@ -1,6 +1,7 @@
 // The aircraft of a free-flight case (trim.type free_flight): its checks across keys and its
 // translation to solvers::AircraftProblem (SI units kept: the aircraft equations are
 // dimensional; angles to radians). Part of the one translation boundary (case_models.hpp).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -78,7 +79,13 @@ solvers::AircraftProblem aircraft_problem(const Case& c) {
          "the pitch and roll attitudes (and the flight-path angle for "
          "operating.power_available_W): give no trim targets or variables");
 
-  const CaseModels models = case_models(c);
+  // The rotors' periodic solutions converge 20 times tighter than the trim's criterion asks
+  // of the forces and moments (eps W, eps 0.05 W R): at the default solution.tolerance (1e-6)
+  // their unconverged remainder (1e-8 of C_Mx) left the roll-moment residual at 1.6e-5 against
+  // eps = 1e-5, and the Newton stalled there (UH-60A-like at 20 m/s).
+  Case inner = c;
+  inner.solution.tolerance = std::min(c.solution.tolerance, 0.05 * c.trim.tolerance);
+  const CaseModels models = case_models(inner);
   const auto rotors = case_rotors(c);
   solvers::AircraftProblem p;
   p.name = c.name;

@@ -116,3 +116,47 @@ def test_bad_interference_names_the_key(value, message):
         rc.trim(tandem(**{"rotors[1].installation.interference": value}), progress=False)
     assert "rotors[1].installation.interference" in str(err.value)
     assert message in str(err.value)
+
+
+def coaxial(**overrides):
+    """The tandem example's rotors stacked on one shaft line, 1.5 m (0.18 R) apart, the lower in
+    the upper's wake (K = 1: its induced velocity as at the upper disk; the upper sees none: the
+    lower is downstream, C = 0), yaw by differential collective (aircraft.mixing: coaxial)."""
+    data = rc.examples.load("tandem")
+    upper, lower = data["rotors"]
+    upper["installation"] = {"position": [0.0, 0.0, -2.5], "shaft_tilt_deg": -3.0,
+                             "interference": [0.0, 1.0]}
+    lower["installation"] = {"position": [0.0, 0.0, -1.0], "shaft_tilt_deg": -3.0,
+                             "interference": [1.0, 0.0]}
+    data["aircraft"]["mixing"] = "coaxial"
+    data["name"] = "coaxial (test)"
+    return rc.load_case(data, overrides=overrides)
+
+
+def test_coaxial_hover_lower_rotor_in_the_upper_wake_as_momentum_theory_says():
+    # Hover: the upper rotor is isolated (the lower rotor's wake goes down, away from it); the
+    # lower rotor sees the upper's induced velocity v_u as a uniform downflow. Momentum theory
+    # of the lower rotor in that flow: its own induced velocity v_l solves
+    # v_l (v_l + v_u) = v_hl^2 with v_hl^2 = kappa T_l / (2 rho A) its isolated value (the
+    # uniform model's kappa: the same relation the isolated upper rotor satisfies,
+    # v_u^2 = kappa T_u / (2 rho A)). The trim balances the torques by differential collective.
+    s = rc.trim(coaxial(**{"operating.speed": 1.0}), progress=False)
+    assert s.converged, s.message
+    loads = s.rotor_loads()
+    up, low = loads["front"], loads["rear"]
+    assert np.linalg.norm(up["interference_velocity"]) == 0.0
+    T_u = float(up["force"] @ up["thrust_axis"])
+    T_l = float(low["force"] @ low["thrust_axis"])
+    v_u, v_l = up["induced_velocity"], low["induced_velocity"]
+    v_int = float(-low["interference_velocity"] @ low["thrust_axis"])
+    assert v_int == pytest.approx(v_u, rel=1e-3)  # K = 1, C = 1 on the axis (shaft tilts alike)
+    # The isolated relation of the upper rotor fixes kappa / (2 rho A); the lower must satisfy
+    # the same momentum relation with the downflow (hover: the 1 m/s flight speed is 1 % of
+    # v_u, neglected; tolerance 2 %).
+    k = v_u * v_u / T_u
+    assert v_l * (v_l + v_int) == pytest.approx(k * T_l, rel=0.02)
+    # Torque balance (yaw trim): the main-rotor torques cancel to the airframe's small yaw
+    # moment, so the lower rotor, working in the downflow, carries less thrust.
+    assert T_l < T_u
+    summary = s.summary()
+    assert abs(summary["front.collective_deg"] - summary["rear.collective_deg"]) > 0.1
