@@ -1,6 +1,9 @@
 #include "core/solvers/free_flight.hpp"
 
 #include <algorithm>
+#include <array>
+#include <optional>
+#include <string_view>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -175,11 +178,30 @@ class AircraftModel {
     last_induced_ = v_induced;
 
     // Airframe: the velocity of each component relative to the air, the rotors' induced
-    // velocity (down each shaft, K C lambda_i Omega R) subtracted from the air's.
-    auto flow_at = [&](const Eigen::Vector3d& r, const std::vector<double>& K) {
+    // velocity subtracted from the air's: K C lambda_i Omega R down each shaft (momentum
+    // inflow, seed section 1.2), or with a vortex wake K times the wake's time-averaged velocity
+    // computed at the component (wake_velocity_at).
+    const std::array<Eigen::Vector3d, 3> positions{p_.wing_body.position,
+                                                   p_.horizontal_tail.position,
+                                                   p_.vertical_tail.position};
+    const std::array<const std::vector<double>*, 3> factors{&p_.wing_body.interference,
+                                                            &p_.horizontal_tail.interference,
+                                                            &p_.vertical_tail.interference};
+    // Held with the wake geometry during the trim's Jacobian increments (the wake's velocity
+    // at the components moves with its geometry and circulation, as the geometry is held).
+    if (!holding_wake_ || held_wake_velocity_.size() != R)
+      held_wake_velocity_ = wake_velocity_at(positions, factors);
+    const auto& wake_velocity = held_wake_velocity_;
+    auto flow_at = [&](int component) {
+      const Eigen::Vector3d& r = positions[component];
+      const std::vector<double>& K = *factors[component];
       Eigen::Vector3d u = V + w.cross(r);
       for (std::size_t i = 0; i < R && i < K.size(); ++i) {
         if (K[i] == 0.0) continue;
+        if (wake_velocity[i]) {
+          u -= K[i] * (*wake_velocity[i])[component];
+          continue;
+        }
         const AircraftRotor& ar = p_.rotors[i];
         const RotorLoads& rl = s.rotor_loads[i];
         const Eigen::Vector3d wake = -(V + w.cross(ar.hub)) - rl.induced_velocity * rl.up;
@@ -190,16 +212,12 @@ class AircraftModel {
     };
     AirframeControls ac{s.controls[3 * R], s.controls[3 * R + 1], s.controls[3 * R + 2],
                         s.controls[3 * R + 3]};
-    const LocalFlow wb_flow = flow_at(p_.wing_body.position, p_.wing_body.interference);
+    const LocalFlow wb_flow = flow_at(0);
     if (p_.has_wing_body) s.components.push_back(wing_body_loads(p_.wing_body, wb_flow, ac));
     if (p_.has_horizontal_tail)
-      s.components.push_back(tail_loads(
-          p_.horizontal_tail,
-          flow_at(p_.horizontal_tail.position, p_.horizontal_tail.interference), wb_flow, ac));
+      s.components.push_back(tail_loads(p_.horizontal_tail, flow_at(1), wb_flow, ac));
     if (p_.has_vertical_tail)
-      s.components.push_back(tail_loads(
-          p_.vertical_tail, flow_at(p_.vertical_tail.position, p_.vertical_tail.interference),
-          wb_flow, ac));
+      s.components.push_back(tail_loads(p_.vertical_tail, flow_at(2), wb_flow, ac));
 
     // Equilibrium (seed section 2.3): sum F + m g k_E - m omega x V = 0,
     // sum M - omega x (I omega) = 0.
@@ -215,6 +233,45 @@ class AircraftModel {
     s.load_factor = total.force.norm() / s.weight;
     for (const auto& rl : s.rotor_loads) s.power += rl.power;
     return e;
+  }
+
+  // The time-averaged velocity (of the air, body axes, m/s) each rotor's vortex wake induces
+  // at the three component positions, for the rotors with a vortex wake that some component's
+  // K refers to (else empty): the wake solution's field velocity (wake_induced_velocity, the
+  // mean over its J azimuths), in the rotor's hub frame (shaft axes, y mirrored for a
+  // clockwise rotor, / R), turned back to body axes.
+  std::vector<std::optional<std::array<Eigen::Vector3d, 3>>> wake_velocity_at(
+      const std::array<Eigen::Vector3d, 3>& positions,
+      const std::array<const std::vector<double>*, 3>& factors) const {
+    const std::size_t R = p_.rotors.size();
+    std::vector<std::optional<std::array<Eigen::Vector3d, 3>>> out(R);
+    for (std::size_t i = 0; i < R; ++i) {
+      bool used = false;
+      for (const auto* K : factors) used = used || (i < K->size() && (*K)[i] != 0.0);
+      const std::string_view model = solvers_[i]->problem().inflow->name();
+      if (!used || (model != "prescribed_wake" && model != "free_wake")) continue;
+      const RotorSolution sol = solvers_[i]->solution();
+      if (!sol.wake.present || !sol.wake.lattice) continue;
+      const AircraftRotor& ar = p_.rotors[i];
+      const Eigen::Matrix3d mirror = Eigen::Vector3d(1.0, ar.mirror, 1.0).asDiagonal();
+      const Eigen::Matrix3d to_wake = mirror * ar.shaft_from_body;
+      Eigen::MatrixXd points(3, 3);
+      for (int c = 0; c < 3; ++c)
+        points.row(c) = (to_wake * (positions[c] - ar.hub) / ar.radius).transpose();
+      // The wake of N identical blades is N/rev periodic (the lattice at psi_l + 2 pi / N is
+      // the one at psi_l with the blades relabelled; J is a multiple of N for a vortex wake),
+      // so the mean over the first J / N azimuths is the mean over the revolution.
+      const int J = sol.wake.lattice->azimuth_steps, N = std::max(sol.blades, 1);
+      const int steps = J % N == 0 ? J / N : J;
+      Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(3, 3);
+      for (int j = 0; j < steps; ++j) mean += wake_induced_velocity(sol, points, j);
+      mean /= steps;
+      std::array<Eigen::Vector3d, 3> v;
+      const double OR = ar.omega * ar.radius;
+      for (int c = 0; c < 3; ++c) v[c] = to_wake.transpose() * mean.row(c).transpose() * OR;
+      out[i] = v;
+    }
+    return out;
   }
 
   // The trim's measures: F / W and M / (0.05 W R), and P / P_available when power-limited.
@@ -237,6 +294,7 @@ class AircraftModel {
   }
   void hold_wake_geometry(bool hold) {
     for (auto& s : solvers_) s->hold_wake_geometry(hold);
+    holding_wake_ = hold;
   }
 
  private:
@@ -245,6 +303,8 @@ class AircraftModel {
   std::vector<std::unique_ptr<RotorSolver>> solvers_;
   bool has_interference_ = false;
   std::vector<double> last_induced_;  // the rotors' induced velocities of the last evaluation
+  bool holding_wake_ = false;
+  std::vector<std::optional<std::array<Eigen::Vector3d, 3>>> held_wake_velocity_;
 };
 
 class FreeFlightSystem final : public TrimSystem {

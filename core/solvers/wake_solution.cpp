@@ -22,6 +22,9 @@ Eigen::MatrixXd wake_induced_velocity(const RotorSolution& s, const Eigen::Matri
   // stands in for it (seed), so only the J far-wake unknowns are used.
   wake::LatticeOptions o = *s.wake.lattice;
   o.near_steps = 0;
+  // Off the blade every blade's bound vortex acts, the reference blade's too (on the blade the
+  // lifting line leaves its own out); without it the field was not N/rev periodic.
+  o.reference_bound = true;
   const Eigen::Index P = points.rows();
   std::vector<double> x(P), y(P), z(P);
   for (Eigen::Index p = 0; p < P; ++p) {

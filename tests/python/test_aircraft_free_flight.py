@@ -193,3 +193,30 @@ def test_bad_configuration_names_the_key(overrides, key):
     with pytest.raises(rc.CaseError) as e:
         rc.trim(uh60(**{"operating.speed": 40.0, **overrides}), progress=False)
     assert key in str(e.value)
+
+
+@pytest.mark.parametrize("example, overrides", [
+    ("uh60a", {"operating.speed": 5.0}),
+    ("uh60a", {"operating.speed": 70.0}),
+    ("uh60a", {"operating.speed": 40.0, "operating.flight_path_angle_deg": 7.18}),
+    ("tandem", {"operating.speed": 40.0}),
+    ("tiltrotor", {"aircraft.nacelle_angle_deg": 0.0, "operating.speed": 90.0,
+                   "controls.collective_deg": 70.0}),
+])
+def test_power_split_closes_the_energy_balance(example, overrides):
+    # Steady flight: the rotors' propulsive work equals the airframe's parasite work plus the
+    # climb work, so the shaft power is the rotors' induced, profile and interference power
+    # plus the parasite (-sum F_c . V) and climb (W V sin gamma) power. The rotors' own split
+    # and the airframe's forces are computed independently, so this is a check of both: it
+    # closes to 0.1-0.3 % measured (the rotors' small in-plane work the split does not name);
+    # bound 1 %.
+    s = rc.trim(rc.load_case(rc.examples.load(example), overrides=overrides), progress=False)
+    assert s.converged, s.message
+    summary = s.summary()
+    parts = ("induced_power_W", "profile_power_W", "interference_power_W", "parasite_power_W",
+             "climb_power_W")
+    assert sum(summary[k] for k in parts) == pytest.approx(summary["power_W"], rel=0.01)
+    assert abs(summary["power_split_residual_W"]) < 0.01 * summary["power_W"]
+    if "flight_path_angle_deg" in overrides:
+        assert summary["climb_power_W"] == pytest.approx(
+            summary["weight_N"] * 40.0 * math.sin(math.radians(7.18)), rel=1e-9)
