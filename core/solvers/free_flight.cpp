@@ -162,6 +162,11 @@ class AircraftModel {
         rl.power = Fs * OR * L.CQ;
         rl.induced_velocity = solvers_[i]->inflow().lambda_i * OR;
         rl.up = S.row(2).transpose();
+        rl.shaft_from_body = S;
+        rl.mirror = m;
+        rl.force_scale = Fs;
+        rl.radius = ar.radius;
+        rl.omega = ar.omega;
         rl.interference_velocity = interference;
         rl.interference_power = Fs * L.CT * (-interference.dot(rl.up));
         change = std::max(change, std::abs(rl.induced_velocity - v_induced[i]) / OR);

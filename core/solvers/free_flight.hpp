@@ -88,6 +88,11 @@ struct RotorLoads {
   double power = 0;            // W
   double induced_velocity = 0; // m/s, the disk-mean induced velocity (down the shaft)
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the shaft's thrust direction, body axes
+  Eigen::Matrix3d shaft_from_body = Eigen::Matrix3d::Identity();  // R_SF (x aft, y right, z up)
+  double mirror = 1;                   // -1: clockwise (its analysis frame has y to the left)
+  double force_scale = 0;              // rho pi R^2 (Omega R)^2, N: hub coefficients to SI
+  double radius = 0;                   // m
+  double omega = 0;                    // rotor speed, rad/s
   // Rotor-rotor interference: the other rotors' induced velocity at this hub (body axes, the
   // air's velocity, m/s), and the induced power it costs at this thrust, T (-v_int . up) (W).
   Eigen::Vector3d interference_velocity = Eigen::Vector3d::Zero();

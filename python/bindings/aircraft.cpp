@@ -35,6 +35,11 @@ void bind_aircraft(py::module_& m) {
       .def_readonly("power", &RotorLoads::power)
       .def_readonly("induced_velocity", &RotorLoads::induced_velocity)
       .def_readonly("up", &RotorLoads::up)
+      .def_readonly("shaft_from_body", &RotorLoads::shaft_from_body)
+      .def_readonly("mirror", &RotorLoads::mirror)
+      .def_readonly("force_scale", &RotorLoads::force_scale)
+      .def_readonly("radius", &RotorLoads::radius)
+      .def_readonly("omega", &RotorLoads::omega)
       .def_readonly("interference_velocity", &RotorLoads::interference_velocity)
       .def_readonly("interference_power", &RotorLoads::interference_power);
   py::class_<FlightState>(m, "FlightState")

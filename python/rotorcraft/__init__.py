@@ -24,6 +24,7 @@ from .solution import Solution
 from .stability import StabilityResult, stability
 from .sweep import sweep
 from .sweep_results import load_sweep, save_sweep
+from .vibration import AirframeVibration, airframe_vibration
 
 try:
     __version__ = _metadata.version("rotorcraft")
@@ -31,6 +32,7 @@ except _metadata.PackageNotFoundError:  # running from a source tree
     __version__ = "0+unknown"
 
 __all__ = [
+    "AirframeVibration",
     "BladeModes",
     "Case",
     "CaseError",
@@ -38,6 +40,7 @@ __all__ = [
     "Solution",
     "StabilityResult",
     "__version__",
+    "airframe_vibration",
     "drive_train",
     "examples",
     "fan_plot",
