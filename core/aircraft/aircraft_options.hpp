@@ -4,6 +4,7 @@
 // 1.2: wing-body, horizontal tail, vertical tail) as tables of force or moment over dynamic
 // pressure against angle of attack or sideslip. Declared once here (core/common/options.hpp);
 // the translation to the analysis model is core/io/case_aircraft.cpp.
+#include <string>
 #include <vector>
 
 #include "core/common/options.hpp"
@@ -53,6 +54,9 @@ struct AircraftOptions {
   // Tiltrotor conversion (seed section 1.1): the nacelle angle of every rotor with an
   // installation.nacelle_pivot, from the body's forward axis up: 90 helicopter mode, 0 airplane.
   double nacelle_angle_deg = 90.0;
+  // Seed Part II section 1.3: the engine drives the rotors through the transmission.
+  double transmission_efficiency = 1.0;  // rotor shaft power / engine power
+  double engine_gear_ratio = unset;      // r_E: engine speed / the first rotor's speed
 };
 
 template <class V>
@@ -80,6 +84,15 @@ void visit_fields(AircraftOptions& o, V& v) {
             .note = "tilts every rotor that has an `installation.nacelle_pivot` about that pivot "
                     "(the body's y axis) by nacelle - 90 deg from its installation, which is "
                     "given in helicopter mode"});
+  v.number("transmission_efficiency", o.transmission_efficiency,
+           {.min = 0, .max = 1, .min_open = true,
+            .doc = "the rotors' shaft power over the engine power",
+            .note = "engine_power_W = power_W / efficiency; operating.power_available_W is the "
+                    "engine's"});
+  v.number("engine_gear_ratio", o.engine_gear_ratio,
+           {.min = 0, .min_open = true, .nullable = true,
+            .doc = "r_E: the engine's speed over the first rotor's speed",
+            .note = "given: the summary's engine_torque_Nm (engine power / (r_E Omega_1))"});
 }
 
 // Wing-body (section 1.2): lift, drag and pitch moment against angle of attack; side force,
@@ -106,9 +119,77 @@ struct TailOptions {
   std::vector<double> interference;          // K per rotor
 };
 
+// An elastic mode of the airframe (seed Part II section 1.2): frequency, generalised mass,
+// damping, and its shapes at the hubs and at points of interest (airframe_modes.hpp).
+struct ModeHubShapeOptions {
+  std::string rotor;
+  std::vector<double> shape;  // [x, y, z (m), roll, pitch, yaw (rad)] per unit q, body axes
+  double K_MC = 0.0, K_MS = 0.0;  // rad per unit q
+};
+
+struct ModePointShapeOptions {
+  std::string point;
+  std::vector<double> shape;  // [x, y, z] m per unit q, body axes
+};
+
+struct AirframeModeOptions {
+  std::string name;
+  double frequency_hz = unset, generalized_mass_kg = unset, damping_ratio = 0.02;
+  std::vector<ModeHubShapeOptions> hub_shapes;
+  std::vector<ModePointShapeOptions> point_shapes;
+};
+
+template <class V>
+void visit_fields(ModeHubShapeOptions& o, V& v) {
+  v.text("rotor", o.rotor, {.required = true, .doc = "the rotor's name", .cross = "a rotor of "
+                                                                           "`rotors`, once per mode"});
+  v.number_list("shape", o.shape,
+                {.doc = "the hub's modal displacement [x, y, z, roll, pitch, yaw] per unit modal "
+                        "coordinate",
+                 .cross = "6 finite numbers: m, m, m, rad, rad, rad",
+                 .note = "body axes (x forward, y right, z down); roll, pitch, yaw about them"});
+  v.number("K_MC", o.K_MC,
+           {.unit = "rad", .doc = "mast-bending pitch feedback K_MC per unit modal coordinate",
+            .note = "Delta theta_mast = -q (K_MC cos psi + K_MS sin psi), psi the blade's azimuth "
+                    "in the rotor's own sense of rotation (seed Part II section 1.2)"});
+  v.number("K_MS", o.K_MS,
+           {.unit = "rad", .doc = "mast-bending pitch feedback K_MS per unit modal coordinate"});
+}
+
+template <class V>
+void visit_fields(ModePointShapeOptions& o, V& v) {
+  v.text("point", o.point, {.required = true, .doc = "the point's name (e.g. pilot seat)",
+                            .cross = "once per mode"});
+  v.number_list("shape", o.shape,
+                {.unit = "m", .doc = "the point's modal displacement [x, y, z] per unit modal "
+                                     "coordinate, body axes",
+                 .cross = "3 finite numbers"});
+}
+
+template <class V>
+void visit_fields(AirframeModeOptions& o, V& v) {
+  v.text("name", o.name, {.required = true, .doc = "the mode's name", .cross = "non-empty"});
+  v.number("frequency_hz", o.frequency_hz,
+           {.unit = "Hz", .min = 0, .min_open = true, .nullable = true, .required = true,
+            .doc = "natural frequency in Hz"});
+  v.number("generalized_mass_kg", o.generalized_mass_kg,
+           {.unit = "kg", .min = 0, .min_open = true, .nullable = true, .required = true,
+            .doc = "generalised mass in kg (for the shapes' normalisation)"});
+  v.number("damping_ratio", o.damping_ratio,
+           {.min = 0, .max = 1, .max_open = true, .doc = "structural damping ratio"});
+  v.section_list("hub_shapes", o.hub_shapes,
+                 {.doc = "the mode's shape at the hubs, one element per rotor it moves",
+                  .note = "a rotor not listed is not moved by the mode and does not excite it",
+                  .unique = "rotor"});
+  v.section_list("point_shapes", o.point_shapes,
+                 {.doc = "the mode's shape at the points where the vibration is wanted",
+                  .unique = "point"});
+}
+
 struct AirframeOptions {
   WingBodyOptions wing_body;
   TailOptions horizontal_tail, vertical_tail;
+  std::vector<AirframeModeOptions> modes;
 };
 
 template <class V>
@@ -193,6 +274,14 @@ void visit_fields(AirframeOptions& o, V& v) {
   v.section("wing_body", o.wing_body, {.doc = "the wing-body (fuselage) aerodynamics"});
   v.section("horizontal_tail", o.horizontal_tail, {.doc = "the horizontal tail"});
   v.section("vertical_tail", o.vertical_tail, {.doc = "the vertical tail"});
+  v.section_list("modes", o.modes,
+                 {.doc = "the airframe's elastic modes (N/rev vibration)",
+                  .note = "each with its frequency, generalised mass, damping and shapes at the "
+                          "hubs and points; the trimmed aircraft's `vibration` gives the "
+                          "acceleration at the points by harmonic, and each rotor's "
+                          "`installation.vibration_feedback` whether the hub motion is fed back "
+                          "into it (docs/theory/airframe-vibration.md)",
+                  .unique = "name"});
 }
 
 }  // namespace rotorcraft::aircraft

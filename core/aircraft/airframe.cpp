@@ -17,8 +17,9 @@ double AngleTable::operator()(double a) const {
   return value[i] + t * (value[i + 1] - value[i]);
 }
 
-LocalFlow local_flow(const Eigen::Vector3d& velocity, double density) {
+LocalFlow local_flow(const Eigen::Vector3d& velocity, double density, double wake_mean_square) {
   LocalFlow f;
+  f.wake_mean_square = wake_mean_square;
   f.velocity = velocity;
   const double u = velocity.x(), v = velocity.y(), w = velocity.z();
   // alpha = atan(w / u) and beta = asin(v / |V|) (the seed's atan(v / u) is singular in hover,
@@ -26,7 +27,7 @@ LocalFlow local_flow(const Eigen::Vector3d& velocity, double density) {
   f.alpha = std::atan2(w, u);
   const double speed = velocity.norm();
   f.beta = speed > 0 ? std::asin(std::clamp(v / speed, -1.0, 1.0)) : 0.0;
-  f.q = 0.5 * density * speed * speed;
+  f.q = 0.5 * density * (speed * speed + wake_mean_square);
   return f;
 }
 

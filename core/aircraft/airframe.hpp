@@ -35,8 +35,13 @@ struct Loads {
 struct LocalFlow {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   double alpha = 0, beta = 0, q = 0;  // rad, rad, Pa
+  double wake_mean_square = 0;        // m^2/s^2: the wake's velocity fluctuation sigma^2
 };
-LocalFlow local_flow(const Eigen::Vector3d& velocity, double density);
+// The flow at a component from its mean velocity relative to the air and the mean square of the
+// rotor wake's time-varying velocity there, which raises the mean dynamic pressure (seed Part
+// II section 1.2): q = 1/2 rho (u^2 + v^2 + w^2 + sigma^2).
+LocalFlow local_flow(const Eigen::Vector3d& velocity, double density,
+                     double wake_mean_square = 0.0);
 
 // Body-axes force of wind-axes drag D, side force Y (right) and lift L (up) at (alpha, beta).
 Eigen::Vector3d wind_to_body(double alpha, double beta, double drag, double side, double lift);

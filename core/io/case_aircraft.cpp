@@ -60,6 +60,96 @@ bool any(const std::vector<double>& a, const std::vector<double>& b, const std::
   return !a.empty() || !b.empty() || !c.empty();
 }
 
+template <int n>
+Eigen::Matrix<double, n, 1> fixed_vector(const std::vector<double>& v, const std::string& k,
+                                         const char* what) {
+  if (v.size() != static_cast<std::size_t>(n))
+    fail(k, list_text(v), "expected " + std::to_string(n) + " numbers " + what);
+  Eigen::Matrix<double, n, 1> out;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[static_cast<std::size_t>(i)]))
+      fail(index_key(k, static_cast<std::size_t>(i)), text(v[static_cast<std::size_t>(i)]),
+           "a finite number");
+    out[i] = v[static_cast<std::size_t>(i)];
+  }
+  return out;
+}
+
+// airframe.modes (seed Part II section 1.2) to aircraft::AirframeMode, the hub shapes in the
+// rotors' order; rotors[].installation.vibration_feedback.
+void airframe_modes(const Case& c, const std::vector<CaseRotor>& rotors,
+                    solvers::AircraftProblem& p) {
+  const std::size_t R = p.rotors.size();
+  std::vector<std::string> names;
+  for (const auto& r : p.rotors) names.push_back(r.name);
+  auto names_text = [&] {
+    std::string t;
+    for (const auto& n : names) t += (t.empty() ? "'" : ", '") + n + "'";
+    return t;
+  };
+  std::vector<std::string> seen_modes;
+  for (std::size_t k = 0; k < c.airframe.modes.size(); ++k) {
+    const auto& mo = c.airframe.modes[k];
+    const std::string km = index_key("airframe.modes", k) + ".";
+    if (mo.name.empty()) fail(km + "name", "''", "a non-empty name");
+    if (std::find(seen_modes.begin(), seen_modes.end(), mo.name) != seen_modes.end())
+      fail(km + "name", "'" + mo.name + "'", "each mode's name once");
+    seen_modes.push_back(mo.name);
+    if (!(is_set(mo.frequency_hz) && mo.frequency_hz > 0))
+      fail(km + "frequency_hz", is_set(mo.frequency_hz) ? text(mo.frequency_hz) : "(not given)",
+           "the mode's natural frequency > 0 in Hz");
+    if (!(is_set(mo.generalized_mass_kg) && mo.generalized_mass_kg > 0))
+      fail(km + "generalized_mass_kg",
+           is_set(mo.generalized_mass_kg) ? text(mo.generalized_mass_kg) : "(not given)",
+           "the mode's generalised mass > 0 in kg");
+    aircraft::AirframeMode am;
+    am.name = mo.name;
+    am.omega = 2.0 * std::numbers::pi * mo.frequency_hz;
+    am.mass = mo.generalized_mass_kg;
+    am.damping_ratio = mo.damping_ratio;
+    am.hub_shape.assign(R, aircraft::Vector6d::Zero());
+    am.mast_pitch_cos.assign(R, 0.0);
+    am.mast_pitch_sin.assign(R, 0.0);
+    std::vector<bool> given(R, false);
+    for (std::size_t j = 0; j < mo.hub_shapes.size(); ++j) {
+      const auto& hs = mo.hub_shapes[j];
+      const std::string kh = index_key(km + "hub_shapes", j) + ".";
+      const auto it = std::find(names.begin(), names.end(), hs.rotor);
+      if (it == names.end())
+        fail(kh + "rotor", "'" + hs.rotor + "'", "the name of a rotor: " + names_text());
+      const auto i = static_cast<std::size_t>(it - names.begin());
+      if (given[i]) fail(kh + "rotor", "'" + hs.rotor + "'", "each rotor once per mode");
+      given[i] = true;
+      am.hub_shape[i] = fixed_vector<6>(hs.shape, kh + "shape",
+                                        "[x, y, z (m), roll, pitch, yaw (rad)] in body axes");
+      for (const auto& [key, value] : {std::pair{"K_MC", hs.K_MC}, std::pair{"K_MS", hs.K_MS}})
+        if (!std::isfinite(value)) fail(kh + key, text(value), "a finite number (rad)");
+      am.mast_pitch_cos[i] = hs.K_MC;
+      am.mast_pitch_sin[i] = hs.K_MS;
+    }
+    std::vector<std::string> points;
+    for (std::size_t j = 0; j < mo.point_shapes.size(); ++j) {
+      const auto& ps = mo.point_shapes[j];
+      const std::string kp = index_key(km + "point_shapes", j) + ".";
+      if (ps.point.empty()) fail(kp + "point", "''", "a non-empty name");
+      if (std::find(points.begin(), points.end(), ps.point) != points.end())
+        fail(kp + "point", "'" + ps.point + "'", "each point once per mode");
+      points.push_back(ps.point);
+      am.point_shape.emplace_back(ps.point,
+                                  fixed_vector<3>(ps.shape, kp + "shape", "[x, y, z] in m"));
+    }
+    p.modes.push_back(std::move(am));
+  }
+  for (std::size_t i = 0; i < R; ++i) {
+    const auto f = rotors[i].rotor.installation.vibration_feedback;
+    if (f != rotor::VibrationFeedback::none && p.modes.empty())
+      fail(rotors[i].key + ".installation.vibration_feedback", to_string(f),
+           "none without airframe.modes: feeding the airframe's vibration back needs its "
+           "elastic modes");
+    p.rotors[i].vibration_feedback = f;
+  }
+}
+
 }  // namespace
 
 solvers::AircraftProblem aircraft_problem(const Case& c) {
@@ -232,6 +322,9 @@ solvers::AircraftProblem aircraft_problem(const Case& c) {
   p.vertical_tail =
       tail(c.airframe.vertical_tail, "airframe.vertical_tail.", true, p.has_vertical_tail);
 
+  // The airframe's elastic modes and each rotor's vibration feedback.
+  airframe_modes(c, rotors, p);
+
   // Flight condition: the speed along the flight path; the climb by angle or rate.
   const auto& o = c.operating;
   const double tip_speed = p.rotors.front().omega * p.rotors.front().radius;
@@ -261,6 +354,7 @@ solvers::AircraftProblem aircraft_problem(const Case& c) {
     f.turn_rate = o.turn_rate_deg_s * deg;
   }
   if (is_set(o.power_available_W)) p.power_available = o.power_available_W;
+  p.transmission_efficiency = c.aircraft.transmission_efficiency;
   if (o.shaft_angle_deg != 0.0)
     fail("operating.shaft_angle_deg", text(o.shaft_angle_deg),
          "a free-flight case's shaft angles come from rotors[i].installation and the trimmed "

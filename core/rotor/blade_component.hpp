@@ -10,6 +10,7 @@
 // periodic solvers see a DynamicComponent with no inputs): a thin convenience, the only
 // mutation, not to be called while another thread evaluates the same component.
 #include <cmath>
+#include <complex>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -21,6 +22,39 @@
 #include "core/dynamics/dynamic_component.hpp"
 
 namespace rotorcraft::rotor {
+
+// Periodic hub motion from the airframe's elastic vibration (seed Part II section 2.1 and Fig. 1):
+// harmonics n at multiples of the blade number, so that every blade sees the same motion at its
+// own azimuth, Re(X_n e^{i n psi}). Components in the rotor's analysis shaft axes (x aft, y toward
+// psi = 90 deg, z up): the linear displacement / R, the angular displacement (rad) about x, y, z,
+// and the mast-bending cyclic pitch increments Delta theta_1c, Delta theta_1s (rad: the seed's
+// Delta theta_mast = -sum q_s (K_MC cos psi_m + K_MS sin psi_m), section 1.2). The rotor sees the
+// velocities and accelerations (d/dpsi); as the seed says (section 2.1), the linear displacement
+// itself does not enter the rotor analysis.
+struct HubVibration {
+  static constexpr int components = 8;
+  using Amplitude = Eigen::Matrix<std::complex<double>, components, 1>;
+  using Real = Eigen::Matrix<double, components, 1>;
+  std::vector<int> harmonics;
+  std::vector<Amplitude> amplitude;  // one per harmonic
+  struct At {
+    Real x = Real::Zero(), x_dot = Real::Zero(), x_ddot = Real::Zero();
+  };
+  At at(double psi) const {
+    At a;
+    for (std::size_t h = 0; h < harmonics.size(); ++h) {
+      const double n = harmonics[h];
+      const std::complex<double> e = std::polar(1.0, n * psi), ie(0.0, n);
+      for (int k = 0; k < components; ++k) {
+        const std::complex<double> z = amplitude[h][k] * e;
+        a.x[k] += z.real();
+        a.x_dot[k] += (ie * z).real();
+        a.x_ddot[k] -= n * n * z.real();
+      }
+    }
+    return a;
+  }
+};
 
 struct FlightCondition {
   double mu_x = 0;   // in-plane wind component along shaft x (aft), / Omega R
@@ -37,22 +71,74 @@ struct FlightCondition {
   // unit mass for the linear part (like gravity) and -alpha'' x r for the angular part.
   double hub_accel_x = 0, hub_accel_y = 0, hub_accel_z = 0;
   double hub_angular_accel_x = 0, hub_angular_accel_y = 0, hub_angular_accel_z = 0;
+  // The airframe's vibratory hub motion (null: none), added to the steady terms above.
+  std::shared_ptr<const HubVibration> vibration;
+  HubVibration::At vibration_at(double psi) const {
+    return vibration ? vibration->at(psi) : HubVibration::At{};
+  }
   double gyroscopic(double psi) const {
-    return 2.0 * (hub_rate_x * std::cos(psi) + hub_rate_y * std::sin(psi));
+    double wx = hub_rate_x, wy = hub_rate_y;
+    if (vibration) {
+      const auto v = vibration->at(psi);
+      wx += v.x_dot[3];
+      wy += v.x_dot[4];
+    }
+    return 2.0 * (wx * std::cos(psi) + wy * std::sin(psi));
   }
   double hub_velocity(double psi) const {
-    return hub_rate_x * std::sin(psi) - hub_rate_y * std::cos(psi);
+    double wx = hub_rate_x, wy = hub_rate_y;
+    if (vibration) {
+      const auto v = vibration->at(psi);
+      wx += v.x_dot[3];
+      wy += v.x_dot[4];
+    }
+    return wx * std::sin(psi) - wy * std::cos(psi);
   }
   // The upward acceleration per unit radius of a blade point r e_r from the shaft's angular
   // motion: the gyroscopic 2 alpha' x (Omega x r) plus alpha'' x r (its z component).
   double out_of_plane_acceleration(double psi) const {
-    return gyroscopic(psi) + hub_angular_accel_x * std::sin(psi) -
-           hub_angular_accel_y * std::cos(psi);
+    double ax = hub_angular_accel_x, ay = hub_angular_accel_y;
+    if (vibration) {
+      const auto v = vibration->at(psi);
+      ax += v.x_ddot[3];
+      ay += v.x_ddot[4];
+    }
+    return gyroscopic(psi) + ax * std::sin(psi) - ay * std::cos(psi);
+  }
+  // The shaft's angular acceleration about itself / Omega^2.
+  double yaw_acceleration(double psi) const {
+    return hub_angular_accel_z + (vibration ? vibration->at(psi).x_ddot[5] : 0.0);
   }
   // The hub's linear acceleration in the rotating frame (e_r, e_t toward the rotation, e_z up).
   Eigen::Vector3d hub_acceleration(double psi) const {
+    double ax = hub_accel_x, ay = hub_accel_y, az = hub_accel_z;
+    if (vibration) {
+      const auto v = vibration->at(psi);
+      ax += v.x_ddot[0];
+      ay += v.x_ddot[1];
+      az += v.x_ddot[2];
+    }
     const double c = std::cos(psi), s = std::sin(psi);
-    return {hub_accel_x * c + hub_accel_y * s, -hub_accel_x * s + hub_accel_y * c, hub_accel_z};
+    return {ax * c + ay * s, -ax * s + ay * c, az};
+  }
+  // The vibratory change of the air's velocity relative to the hub, as the stability
+  // linearisation's hub motion (core/stability/blade_linearisation.cpp): W = (mu_x, -mu_y,
+  // -mu_z) turned by the shaft's rotation alpha (W - alpha x W) less the hub's velocity. Returns
+  // the increments of mu_x, mu_y and of the inflow ratio (down through the disk); zero without
+  // vibration. mu_z: the axial flow of the inflow field.
+  Eigen::Vector3d vibratory_air(double psi, double mu_z) const {
+    if (!vibration) return Eigen::Vector3d::Zero();
+    const auto v = vibration->at(psi);
+    const Eigen::Vector3d W(mu_x, -mu_y, -mu_z);
+    const Eigen::Vector3d alpha(v.x[3], v.x[4], v.x[5]);
+    const Eigen::Vector3d d = -alpha.cross(W) - Eigen::Vector3d(v.x_dot[0], v.x_dot[1], v.x_dot[2]);
+    return {d.x(), -d.y(), -d.z()};
+  }
+  // The mast-bending pitch increment of a blade at azimuth psi (rad).
+  double mast_pitch(double psi) const {
+    if (!vibration) return 0.0;
+    const auto v = vibration->at(psi);
+    return v.x[6] * std::cos(psi) + v.x[7] * std::sin(psi);
   }
 };
 

@@ -224,15 +224,19 @@ SectionVelocity ElasticBladeComponent::velocity(const BladeCondition& cond, int 
   SectionVelocity v;
   v.lambda_i = cond.inflow.induced(i, p.r, psi);
   v.lambda = cond.inflow.mu_z + v.lambda_i;
-  const double wind_r = cond.flight.mu_x * c - cond.flight.mu_y * s;
-  const double wind_t = cond.flight.mu_x * s + cond.flight.mu_y * c;
+  // The airframe's vibratory hub motion changes the air's velocity at the hub (zero without).
+  const Eigen::Vector3d vib = cond.flight.vibratory_air(psi, cond.inflow.mu_z);
+  v.lambda += vib.z();
+  const double mu_x = cond.flight.mu_x + vib.x(), mu_y = cond.flight.mu_y + vib.y();
+  const double wind_r = mu_x * c - mu_y * s;
+  const double wind_t = mu_x * s + mu_y * c;
   v.u_T = p.r + wind_t + v_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + w_dot + wind_r * (slope + axis(p.r).z_slope) +
           p.r * cond.flight.hub_velocity(psi);
   const double elastic_twist = modes_.theta.size() ? modes_.theta.row(row).dot(q) : 0.0;
-  v.theta = elastic_twist + cond.controls.theta0 + p.twist + cond.controls.theta1c * c +
-            cond.controls.theta1s * s - modes_.pitch_coupling.dot(q);
+  v.theta = elastic_twist + cond.controls.theta0 + p.twist + cyclic_pitch(cond, psi) -
+            modes_.pitch_coupling.dot(q);
   return v;
 }
 
@@ -323,7 +327,9 @@ ElasticBladeComponent::Axis ElasticBladeComponent::axis(double r) const {
 }
 
 double ElasticBladeComponent::cyclic_pitch(const BladeCondition& cond, double psi) {
-  return cond.controls.theta1c * std::cos(psi) + cond.controls.theta1s * std::sin(psi);
+  // With the mast-bending pitch feedback of a vibrating airframe (zero without).
+  return cond.controls.theta1c * std::cos(psi) + cond.controls.theta1s * std::sin(psi) +
+         cond.flight.mast_pitch(psi);
 }
 
 Eigen::Vector3d ElasticBladeComponent::gravity(const BladeCondition& cond, double psi) const {
@@ -356,7 +362,7 @@ void ElasticBladeComponent::for_each_force(const BladeCondition& cond, double ps
                             cond.flight.hub_acceleration(psi);
   const double cyclic = cyclic_pitch(cond, psi);
   const double gyro = cond.flight.out_of_plane_acceleration(psi);
-  const double yaw = cond.flight.hub_angular_accel_z;
+  const double yaw = cond.flight.yaw_acceleration(psi);
   for (Eigen::Index i = 0; i < G; ++i) {
     const double w = modes_.grid_w.row(i).dot(m.q), v = modes_.grid_v.row(i).dot(m.q);
     const double v_dot = modes_.grid_v.row(i).dot(m.q_dot);
@@ -539,7 +545,7 @@ void ElasticBladeComponent::forcing(const BladeCondition& cond, double psi,
   const Eigen::Vector3d grav = gravity(cond, psi) - cond.flight.hub_acceleration(psi);
   const double cyclic = cyclic_pitch(cond, psi);
   const double gyro = cond.flight.out_of_plane_acceleration(psi);
-  const double yaw = cond.flight.hub_angular_accel_z;
+  const double yaw = cond.flight.yaw_acceleration(psi);
   const double chi = cond.controls.theta0 - modes_.modes_collective + cyclic;
   const bool twist = modes_.grid_theta.size() > 0 && (pitch >= 0 || modes_.torsion_first >= 0);
   // Per grid point the scalar forces on the flap and lag shapes and slopes and on the twist

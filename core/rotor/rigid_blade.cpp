@@ -65,14 +65,19 @@ SectionVelocity RigidBladeComponent::velocity(const BladeCondition& cond, int i,
   v.lambda_i = cond.inflow.induced(i, p.r, psi);
   v.lambda = cond.inflow.mu_z + v.lambda_i;
   // mu_y (air velocity toward -y_S) enters as the rotated in-plane wind.
-  const double wind_r = cond.flight.mu_x * c - cond.flight.mu_y * s;
-  const double wind_t = cond.flight.mu_x * s + cond.flight.mu_y * c;
+  // The airframe's vibratory hub motion changes the air's velocity at the hub (zero without).
+  const Eigen::Vector3d vib = cond.flight.vibratory_air(psi, cond.inflow.mu_z);
+  v.lambda += vib.z();
+  const double mu_x = cond.flight.mu_x + vib.x(), mu_y = cond.flight.mu_y + vib.y();
+  const double wind_r = mu_x * c - mu_y * s;
+  const double wind_t = mu_x * s + mu_y * c;
   v.u_T = p.r + wind_t - (p.r - model_.lag.e) * m.zeta_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + (p.r - model_.flap.e) * m.beta_dot + wind_r * m.beta +
           p.r * cond.flight.hub_velocity(psi);
   const ControlAngles& u = cond.controls;
-  v.theta = u.theta0 + p.twist + u.theta1c * c + u.theta1s * s - model_.pitch_flap * m.beta;
+  v.theta = u.theta0 + p.twist + u.theta1c * c + u.theta1s * s + cond.flight.mast_pitch(psi) -
+            model_.pitch_flap * m.beta;
   return v;
 }
 
@@ -106,7 +111,7 @@ void RigidBladeComponent::forcing(const BladeCondition& cond, double psi,
     const HingeDof& l = model_.lag;
     g[1] = lag_moment / l.inertia - 2.0 * m.beta * m.beta_dot - l.damper * m.zeta_dot +
            l.first_moment / l.inertia * cb * (sz * a.x() + cz * a.y()) +
-           cb * (cb + l.e * l.first_moment / l.inertia * cz) * cond.flight.hub_angular_accel_z;
+           cb * (cb + l.e * l.first_moment / l.inertia * cz) * cond.flight.yaw_acceleration(psi);
   }
 }
 
@@ -145,7 +150,7 @@ RootLoads RigidBladeComponent::root_loads(const BladeCondition& cond, double psi
   // The shaft's angular acceleration adds alpha'' x r (its z part with the gyroscopic term, the
   // yaw part alpha_z'' k x r in the plane); the hub's linear acceleration moves the hinge.
   const double gyro = cond.flight.out_of_plane_acceleration(psi);
-  const double yaw = cond.flight.hub_angular_accel_z;
+  const double yaw = cond.flight.yaw_acceleration(psi);
   const Eigen::Vector3d w = a_rel + Eigen::Vector3d(-2.0 * v_rel.y(), 2.0 * v_rel.x(), 0.0) -
                             Eigen::Vector3d(u.x(), u.y(), 0.0) +
                             Eigen::Vector3d(-yaw * u.y(), yaw * u.x(), gyro * u.x());

@@ -102,6 +102,19 @@ struct BladeOptions {
 
 // Where a rotor sits on the aircraft (case key rotor.installation; every rotor of `rotors` has
 // one). Body axes: x forward, y right, z down, origin at the aircraft's reference point.
+// Which vibratory hub motion a rotor's periodic solution sees (seed Part II section 2.1 and
+// Fig. 1; the airframe's modes are airframe.modes): none (the hub held: the airframe still
+// responds to the rotor's loads), the motion from its own loads only (the cross-coupling
+// suppressed), or the sum over the rotors that turn at its speed.
+enum class VibrationFeedback { none, own, all };
+
+constexpr auto enum_names(VibrationFeedback) {
+  using enum VibrationFeedback;
+  return options::EnumNames<VibrationFeedback, 3>{
+      "VibrationFeedback", {{{"none", none}, {"own", own}, {"all", all}}}};
+}
+inline const char* to_string(VibrationFeedback f) { return options::name_of(f); }
+
 struct InstallationOptions {
   std::vector<double> position = {0.0, 0.0, 0.0};  // m: hub x, y, z
   double shaft_tilt_deg = 0.0;   // aft tilt of the shaft from the body -z axis
@@ -113,6 +126,7 @@ struct InstallationOptions {
   // Tiltrotor: the nacelle's pivot (m, body axes); given, the rotor tilts with
   // aircraft.nacelle_angle_deg about it (position and shaft_tilt_deg are helicopter mode's).
   std::vector<double> nacelle_pivot;
+  VibrationFeedback vibration_feedback = VibrationFeedback::none;
 };
 
 // One blade that differs from the others (case key rotor.blade_variations): its number 1..N and
@@ -366,6 +380,12 @@ void visit_fields(InstallationOptions& o, V& v) {
                  .note = "given: the rotor tilts about this point (about the body's y axis) with "
                          "`aircraft.nacelle_angle_deg`; `position` and `shaft_tilt_deg` are the "
                          "helicopter-mode (90 deg) installation; not given: a fixed rotor"});
+  v.choice("vibration_feedback", o.vibration_feedback,
+           {.doc = "the airframe's vibratory hub motion fed back into this rotor",
+            .note = "none: the hub is held (the airframe modes of `airframe.modes` still respond "
+                    "to the rotor's N/rev loads); own: the hub motion from this rotor's own "
+                    "loads (cross-coupling off); all: the motion from every rotor turning at "
+                    "this speed (cross-coupling on; seed Part II section 2.1, Fig. 1)"});
 }
 
 template <class V>

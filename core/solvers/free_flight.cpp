@@ -9,7 +9,9 @@
 #include <utility>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
+#include "core/solvers/airframe_vibration.hpp"
 #include "core/solvers/rotor_solver.hpp"
 
 namespace rotorcraft::solvers {
@@ -55,6 +57,13 @@ double wake_interference_factor(const Eigen::Vector3d& point, const Eigen::Vecto
 
 namespace {
 
+// A rotor's vortex-wake velocity at an airframe component: its time average (the air's, body
+// axes, m/s) and the mean square of its fluctuation about that average (m^2/s^2).
+struct WakeVelocity {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double mean_square = 0.0;
+};
+
 // The aircraft's state that the trim iterates on, evaluated into loads.
 class AircraftModel {
  public:
@@ -63,10 +72,80 @@ class AircraftModel {
       : p_(p) {
     for (std::size_t i = 0; i < p.rotors.size(); ++i) {
       for (double k : p.rotors[i].interference) has_interference_ = has_interference_ || k != 0.0;
+      has_feedback_ = has_feedback_ || (!p.modes.empty() && p.rotors[i].vibration_feedback !=
+                                                                rotor::VibrationFeedback::none);
       RotorProblem rp = p.rotors[i].problem;
       if (!stage_models.empty() && stage_models[i]) rp.inflow = stage_models[i];
       solvers_.push_back(std::make_unique<RotorSolver>(std::move(rp)));
     }
+    for (std::size_t i = 0; i < p.rotors.size(); ++i) {
+      const auto& K = p.rotors[i].interference;
+      for (std::size_t j = 0; j < K.size(); ++j)
+        has_wake_interference_ = has_wake_interference_ || (K[j] != 0.0 && has_vortex_wake(j));
+    }
+  }
+
+  // Whether rotor j's present inflow model is a vortex wake (its interference is then computed
+  // from the wake at the other rotors' blades).
+  bool has_vortex_wake(std::size_t j) const {
+    const std::string_view model = solvers_[j]->problem().inflow->name();
+    return model == "prescribed_wake" || model == "free_wake";
+  }
+
+  // The inflow K_ij times rotor j's vortex wake induces at rotor i's blade points (its radial
+  // points at its J azimuths, in its disk plane), for every rotor i with such a source (null
+  // for the others): lambda down rotor i's shaft / (Omega R)_i. Rotor j's wake velocity is its
+  // time average over J / N azimuths (the wake of identical blades is N/rev periodic), as at the
+  // airframe components: the rotors' relative phase is not resolved.
+  std::vector<std::shared_ptr<const Eigen::MatrixXd>> wake_inflow_at_blades() const {
+    const std::size_t R = p_.rotors.size();
+    std::vector<std::shared_ptr<const Eigen::MatrixXd>> out(R);
+    std::vector<std::optional<RotorSolution>> solutions(R);
+    for (std::size_t i = 0; i < R; ++i) {
+      const AircraftRotor& ai = p_.rotors[i];
+      const auto& K = ai.interference;
+      const auto& points = ai.problem.rotor->points;
+      const auto P = static_cast<Eigen::Index>(points.size());
+      const int J = solvers_[i]->azimuth_steps();
+      const Eigen::Matrix3d body_from_i =
+          ai.shaft_from_body.transpose() * Eigen::Vector3d(1.0, ai.mirror, 1.0).asDiagonal();
+      const Eigen::Vector3d up_i = ai.shaft_from_body.row(2).transpose();
+      auto table = std::make_shared<Eigen::MatrixXd>(Eigen::MatrixXd::Zero(P, J));
+      bool any = false;
+      for (std::size_t j = 0; j < R && j < K.size(); ++j) {
+        if (K[j] == 0.0 || j == i || !has_vortex_wake(j)) continue;
+        if (!solutions[j]) solutions[j] = solvers_[j]->wake_only();
+        const RotorSolution& sol = *solutions[j];
+        if (!sol.wake.present || !sol.wake.lattice) continue;
+        const AircraftRotor& aj = p_.rotors[j];
+        const Eigen::Matrix3d to_wake =
+            Eigen::Vector3d(1.0, aj.mirror, 1.0).asDiagonal() * aj.shaft_from_body;
+        Eigen::MatrixXd field(P * J, 3);
+        for (int l = 0; l < J; ++l) {
+          const double psi = solvers_[i]->azimuth(l);
+          for (Eigen::Index k = 0; k < P; ++k) {
+            const double r = points[static_cast<std::size_t>(k)].r * ai.radius;
+            const Eigen::Vector3d body =
+                ai.hub + body_from_i * Eigen::Vector3d(r * std::cos(psi), r * std::sin(psi), 0.0);
+            field.row(l * P + k) = (to_wake * (body - aj.hub) / aj.radius).transpose();
+          }
+        }
+        const int Jj = sol.wake.lattice->azimuth_steps, Nj = std::max(sol.blades, 1);
+        const int steps = Jj % Nj == 0 ? Jj / Nj : Jj;
+        Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(P * J, 3);
+        for (int l = 0; l < steps; ++l) mean += wake_induced_velocity(sol, field, l);
+        mean /= steps;
+        // The air's velocity in body axes, then its component down rotor i's shaft.
+        const Eigen::Vector3d down_in_j = to_wake * (-up_i);
+        const double scale = K[j] * aj.omega * aj.radius / (ai.omega * ai.radius);
+        for (int l = 0; l < J; ++l)
+          for (Eigen::Index k = 0; k < P; ++k)
+            (*table)(k, l) += scale * mean.row(l * P + k).dot(down_in_j);
+        any = true;
+      }
+      if (any) out[i] = table;
+    }
+    return out;
   }
 
   std::size_t rotor_count() const { return solvers_.size(); }
@@ -114,7 +193,7 @@ class AircraftModel {
       Eigen::Vector3d u = Eigen::Vector3d::Zero();
       const auto& K = p_.rotors[i].interference;
       for (std::size_t j = 0; j < R && j < K.size(); ++j) {
-        if (K[j] == 0.0 || j == i) continue;
+        if (K[j] == 0.0 || j == i || has_vortex_wake(j)) continue;  // a wake: at the blades
         const AircraftRotor& aj = p_.rotors[j];
         const Eigen::Vector3d up_j = aj.shaft_from_body.row(2).transpose();
         const Eigen::Vector3d wake = -(V + w.cross(aj.hub)) - v_induced[j] * up_j;
@@ -123,9 +202,20 @@ class AircraftModel {
       }
       return u;
     };
-    const int passes = has_interference_ ? max_interference_passes : 1;
+    // The airframe's vibration (seed section 2.1, Fig. 1): each pass solves the rotors with the
+    // hub motion from the last pass's loads, until the modal amplitudes settle (a fixed point
+    // like the interference's, warm-started from the last evaluation's hub motion).
+    const bool feedback = has_feedback_;
+    hub_motion_.resize(R);
+    fixed_point_.new_evaluation();
+    std::vector<VibrationResponse> responses;
+    const int passes = std::max(has_interference_ ? max_interference_passes : 1,
+                                feedback ? p_.vibration_passes : 1);
+    double vibration_change = 0.0;
+    std::vector<OperatingPoint> ops(R);
     for (int pass = 1; pass <= passes; ++pass) {
       double change = 0.0;
+      s.vibration_passes = pass;
       e.info.status = SolverStatus::converged;  // this pass's rotor solutions
       e.info.message.clear();
       for (std::size_t i = 0; i < R; ++i) {
@@ -144,6 +234,9 @@ class AircraftModel {
         op.shaft_angle = std::atan2(-g_shaft.x(), -g_shaft.z());
         op.hub = HubCondition{air.x() / OR, -m * air.y() / OR, -air.z() / OR,
                                        m * rate.x() / ar.omega, rate.y() / ar.omega};
+        op.vibration = hub_motion_[i];
+        if (i < external_.size()) op.external_inflow = external_[i];
+        ops[i] = op;
         const SolveInfo si = solvers_[i]->solve(op, monitor);
         if (si.status != SolverStatus::converged && e.info.status == SolverStatus::converged) {
           e.info = si;
@@ -172,15 +265,81 @@ class AircraftModel {
         change = std::max(change, std::abs(rl.induced_velocity - v_induced[i]) / OR);
         v_induced[i] = rl.induced_velocity;
       }
-      if (!has_interference_ || change < 1e-9) break;
+      // The other rotors' vortex wakes at each rotor's blades, from this pass's wakes (held
+      // with the geometry during the trim's Jacobian increments).
+      // Settled when they change by less than 1e-6 of their size: the wakes themselves are
+      // converged to the circulation tolerance only, not to the momentum fixed point's 1e-9.
+      double wake_change = 0.0;
+      if (has_wake_interference_ && !(holding_wake_ && external_.size() == R)) {
+        std::vector<std::shared_ptr<const Eigen::MatrixXd>> next = wake_inflow_at_blades();
+        for (std::size_t i = 0; i < R; ++i) {
+          if (!next[i]) continue;
+          const double size = std::max(next[i]->cwiseAbs().maxCoeff(), 1e-12);
+          const double d = i < external_.size() && external_[i]
+                               ? (*next[i] - *external_[i]).cwiseAbs().maxCoeff()
+                               : size;
+          wake_change = std::max(wake_change, d / size);
+        }
+        external_ = std::move(next);
+      }
+      bool settled = !has_interference_ || (change < 1e-9 && wake_change < 1e-6);
+      if (!p_.modes.empty()) {
+        responses.clear();
+        for (std::size_t i = 0; i < R; ++i) {
+          responses.push_back(vibration_response(p_, i, solvers_[i]->hub_loads()));
+          if (i < motion_seen_.size()) {  // the hub motion this pass's solution was given
+            responses[i].hub_motion = motion_seen_[i].hub_motion;
+            responses[i].mast_pitch = motion_seen_[i].mast_pitch;
+          }
+        }
+        if (feedback) {
+          // Settled when the loads' modal response is the one the hub motion came from: the
+          // fixed point x = G(x), solved by Broyden's method (airframe_vibration.hpp).
+          const Eigen::VectorXd G = modal_vector(responses);
+          if (motion_from_.size() != G.size()) motion_from_ = Eigen::VectorXd::Zero(G.size());
+          const Eigen::VectorXd f = G - motion_from_;
+          const double scale = G.cwiseAbs().maxCoeff();
+          vibration_change = scale > 0 ? f.cwiseAbs().maxCoeff() / scale : 0.0;
+          if (vibration_change >= p_.vibration_tolerance) {
+            settled = false;
+            if (!fixed_point_.has_inverse()) fixed_point_.set_inverse(vibration_jacobian(G, ops, responses));
+            motion_from_ = fixed_point_.step(motion_from_, f);
+            const auto source = with_modal(responses, motion_from_);
+            motion_seen_ = responses;
+            for (std::size_t i = 0; i < R; ++i)
+              hub_motion_[i] = hub_vibration(p_, i, source, motion_seen_[i]);
+          }
+        }
+      }
+      if (settled) break;
       if (pass == passes && e.info.status == SolverStatus::converged) {
         e.info.status = SolverStatus::max_iterations;
-        e.info.message = "rotor-rotor interference: the rotors' induced velocities did not settle "
-                         "in " + std::to_string(passes) + " passes (last change " +
-                         std::to_string(change) + " Omega R)";
+        e.info.message =
+            has_interference_ && (change >= 1e-9 || wake_change >= 1e-6)
+                ? "rotor-rotor interference: the rotors' induced velocities did not settle in " +
+                      std::to_string(passes) + " passes (last change " + std::to_string(change) +
+                      " Omega R, of the vortex-wake inflow at the blades " +
+                      std::to_string(wake_change) + " of its size)"
+                : "airframe vibration: the rotor-airframe coupling did not settle in " +
+                      std::to_string(passes) + " passes (modal amplitudes changed by " +
+                      std::to_string(vibration_change) + " of their size in the last; the "
+                      "modes may be too close to a rotor harmonic, or too lightly damped)";
       }
     }
     last_induced_ = v_induced;
+    s.vibration = std::move(responses);
+    // The reported interference with vortex-wake sources: the mean of their inflow over the
+    // disk (along the shaft) and its power from the section thrust (as the rotor's solution
+    // counts it in its induced power).
+    for (std::size_t i = 0; i < R && i < external_.size(); ++i) {
+      if (!external_[i] || !ops[i].external_inflow) continue;
+      RotorLoads& rl = s.rotor_loads[i];
+      const AircraftRotor& ar = p_.rotors[i];
+      const double OR = ar.omega * ar.radius;
+      rl.interference_velocity -= external_[i]->mean() * OR * rl.up;
+      rl.wake_interference_power = rl.force_scale * OR * solvers_[i]->external_inflow_power();
+      rl.interference_power += rl.wake_interference_power;
+    }
 
     // Airframe: the velocity of each component relative to the air, the rotors' induced
     // velocity subtracted from the air's: K C lambda_i Omega R down each shaft (momentum
@@ -201,10 +360,12 @@ class AircraftModel {
       const Eigen::Vector3d& r = positions[component];
       const std::vector<double>& K = *factors[component];
       Eigen::Vector3d u = V + w.cross(r);
+      double mean_square = 0.0;  // the rotors' wake fluctuations, taken as uncorrelated
       for (std::size_t i = 0; i < R && i < K.size(); ++i) {
         if (K[i] == 0.0) continue;
         if (wake_velocity[i]) {
-          u -= K[i] * (*wake_velocity[i])[component];
+          u -= K[i] * (*wake_velocity[i])[component].mean;
+          mean_square += K[i] * K[i] * (*wake_velocity[i])[component].mean_square;
           continue;
         }
         const AircraftRotor& ar = p_.rotors[i];
@@ -213,7 +374,7 @@ class AircraftModel {
         const double c = wake_interference_factor(r, ar.hub, wake, ar.radius);
         u += K[i] * c * rl.induced_velocity * rl.up;
       }
-      return local_flow(u, p_.density);
+      return local_flow(u, p_.density, mean_square);
     };
     AirframeControls ac{s.controls[3 * R], s.controls[3 * R + 1], s.controls[3 * R + 2],
                         s.controls[3 * R + 3]};
@@ -237,7 +398,56 @@ class AircraftModel {
     s.residual_moment = total.moment + s.inertial_moment;
     s.load_factor = total.force.norm() / s.weight;
     for (const auto& rl : s.rotor_loads) s.power += rl.power;
+    s.engine_power = s.power / p_.transmission_efficiency;
     return e;
+  }
+
+  // The inverse of d(G - x)/dx at the present hub motion x = motion_from_ (G: the modal
+  // amplitudes the rotors' loads excite, G0 at x), by finite differences: each amplitude some
+  // rotor's hub motion is built from is perturbed, those rotors re-solved (at the pass's
+  // operating points, warm-started) and their responses differenced. The map is linear to the
+  // order of the hub motion, so the step (1e-3 of the largest amplitude) is not critical. The
+  // rotors are left at a perturbed motion: the next pass re-solves them.
+  Eigen::MatrixXd vibration_jacobian(const Eigen::VectorXd& G0, std::vector<OperatingPoint>& ops,
+                                     const std::vector<VibrationResponse>& layout) {
+    const std::size_t R = p_.rotors.size();
+    const Eigen::Index n = G0.size();
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);  // dG/dx
+    // Which rotors each rotor's amplitudes reach, and where its entries start in x.
+    std::vector<std::vector<std::size_t>> reaches(R);
+    std::vector<Eigen::Index> start(R + 1, 0);
+    for (std::size_t j = 0; j < R; ++j) {
+      start[j + 1] = start[j] + 2 * layout[j].modal.size();
+      for (std::size_t i = 0; i < R; ++i) {
+        const auto f = p_.rotors[i].vibration_feedback;
+        const bool same = std::abs(p_.rotors[i].omega - p_.rotors[j].omega) <=
+                          1e-9 * p_.rotors[i].omega;
+        if (f == rotor::VibrationFeedback::own ? i == j
+                                               : f == rotor::VibrationFeedback::all && same)
+          reaches[j].push_back(i);
+      }
+    }
+    const double scale = std::max(G0.cwiseAbs().maxCoeff(), 1e-12);
+    const double h = 1e-3 * scale;
+    for (std::size_t j = 0; j < R; ++j) {
+      if (reaches[j].empty()) continue;
+      for (Eigen::Index k = start[j]; k < start[j + 1]; ++k) {
+        Eigen::VectorXd x = motion_from_;
+        x[k] += h;
+        const auto source = with_modal(layout, x);
+        for (std::size_t i : reaches[j]) {
+          VibrationResponse report = layout[i];
+          ops[i].vibration = hub_vibration(p_, i, source, report);
+          solvers_[i]->solve(ops[i]);
+          const Eigen::VectorXd Gi =
+              modal_vector({vibration_response(p_, i, solvers_[i]->hub_loads())});
+          D.block(start[i], k, start[i + 1] - start[i], 1) =
+              (Gi - G0.segment(start[i], start[i + 1] - start[i])) / h;
+        }
+      }
+    }
+    const Eigen::MatrixXd Jf = D - Eigen::MatrixXd::Identity(n, n);
+    return Jf.fullPivLu().inverse();
   }
 
   // The time-averaged velocity (of the air, body axes, m/s) each rotor's vortex wake induces
@@ -245,17 +455,17 @@ class AircraftModel {
   // K refers to (else empty): the wake solution's field velocity (wake_induced_velocity, the
   // mean over its J azimuths), in the rotor's hub frame (shaft axes, y mirrored for a
   // clockwise rotor, / R), turned back to body axes.
-  std::vector<std::optional<std::array<Eigen::Vector3d, 3>>> wake_velocity_at(
+  std::vector<std::optional<std::array<WakeVelocity, 3>>> wake_velocity_at(
       const std::array<Eigen::Vector3d, 3>& positions,
       const std::array<const std::vector<double>*, 3>& factors) const {
     const std::size_t R = p_.rotors.size();
-    std::vector<std::optional<std::array<Eigen::Vector3d, 3>>> out(R);
+    std::vector<std::optional<std::array<WakeVelocity, 3>>> out(R);
     for (std::size_t i = 0; i < R; ++i) {
       bool used = false;
       for (const auto* K : factors) used = used || (i < K->size() && (*K)[i] != 0.0);
       const std::string_view model = solvers_[i]->problem().inflow->name();
       if (!used || (model != "prescribed_wake" && model != "free_wake")) continue;
-      const RotorSolution sol = solvers_[i]->solution();
+      const RotorSolution sol = solvers_[i]->wake_only();
       if (!sol.wake.present || !sol.wake.lattice) continue;
       const AircraftRotor& ar = p_.rotors[i];
       const Eigen::Matrix3d mirror = Eigen::Vector3d(1.0, ar.mirror, 1.0).asDiagonal();
@@ -268,12 +478,22 @@ class AircraftModel {
       // so the mean over the first J / N azimuths is the mean over the revolution.
       const int J = sol.wake.lattice->azimuth_steps, N = std::max(sol.blades, 1);
       const int steps = J % N == 0 ? J / N : J;
-      Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(3, 3);
-      for (int j = 0; j < steps; ++j) mean += wake_induced_velocity(sol, points, j);
+      // The mean and, for the dynamic pressure, the mean square of the fluctuation about it.
+      Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(3, 3), square = Eigen::MatrixXd::Zero(3, 3);
+      for (int j = 0; j < steps; ++j) {
+        const Eigen::MatrixXd u = wake_induced_velocity(sol, points, j);
+        mean += u;
+        square += u.cwiseProduct(u);
+      }
       mean /= steps;
-      std::array<Eigen::Vector3d, 3> v;
+      square /= steps;
+      std::array<WakeVelocity, 3> v;
       const double OR = ar.omega * ar.radius;
-      for (int c = 0; c < 3; ++c) v[c] = to_wake.transpose() * mean.row(c).transpose() * OR;
+      for (int c = 0; c < 3; ++c) {
+        v[c].mean = to_wake.transpose() * mean.row(c).transpose() * OR;
+        v[c].mean_square =
+            std::max(0.0, (square.row(c) - mean.row(c).cwiseProduct(mean.row(c))).sum()) * OR * OR;
+      }
       out[i] = v;
     }
     return out;
@@ -285,7 +505,7 @@ class AircraftModel {
     Eigen::VectorXd m(p_.power_available > 0 ? 7 : 6);
     m.head(3) = s.residual_force / W;
     m.segment(3, 3) = s.residual_moment / Mref;
-    if (p_.power_available > 0) m[6] = s.power / p_.power_available;
+    if (p_.power_available > 0) m[6] = s.engine_power / p_.power_available;
     return m;
   }
 
@@ -307,9 +527,20 @@ class AircraftModel {
   const AircraftProblem& p_;
   std::vector<std::unique_ptr<RotorSolver>> solvers_;
   bool has_interference_ = false;
+  bool has_feedback_ = false;
+  bool has_wake_interference_ = false;
+  // The other rotors' vortex-wake inflow at each rotor's blades (null: none), from the last pass.
+  std::vector<std::shared_ptr<const Eigen::MatrixXd>> external_;
+  // The vibratory hub motion each rotor is solved with (null: none), kept between evaluations
+  // as the warm start of the coupled iteration; the responses it was computed from, and the
+  // motion itself in body axes for the report.
+  std::vector<std::shared_ptr<const rotor::HubVibration>> hub_motion_;
+  Eigen::VectorXd motion_from_;
+  std::vector<VibrationResponse> motion_seen_;
+  VibrationFixedPoint fixed_point_;
   std::vector<double> last_induced_;  // the rotors' induced velocities of the last evaluation
   bool holding_wake_ = false;
-  std::vector<std::optional<std::array<Eigen::Vector3d, 3>>> held_wake_velocity_;
+  std::vector<std::optional<std::array<WakeVelocity, 3>>> held_wake_velocity_;
 };
 
 class FreeFlightSystem final : public TrimSystem {

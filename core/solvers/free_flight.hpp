@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "core/aircraft/airframe.hpp"
+#include "core/aircraft/airframe_modes.hpp"
 #include "core/aircraft/control_mixing.hpp"
 #include "core/common/interrupt.hpp"
 #include "core/solvers/rotor_problem.hpp"
@@ -47,6 +48,8 @@ struct AircraftRotor {
   double mirror = 1;             // -1 for a clockwise rotor (its analysis frame is mirrored)
   // K_ij of each rotor j's mean induced velocity at this hub (empty: no interference).
   std::vector<double> interference;
+  // The airframe's vibratory hub motion fed back into this rotor (seed section 2.1, Fig. 1).
+  rotor::VibrationFeedback vibration_feedback = rotor::VibrationFeedback::none;
 };
 
 struct FlightState {
@@ -70,7 +73,12 @@ struct AircraftProblem {
   Eigen::MatrixXd mixing;
   Eigen::VectorXd controls_centred;
   FlightState flight;
-  double power_available = 0;  // W; > 0: the flight-path angle is trimmed to use this power
+  double power_available = 0;  // W of engine power; > 0: the flight-path angle uses it
+  double transmission_efficiency = 1.0;  // rotor shaft power / engine power
+  // The airframe's elastic modes (empty: a rigid airframe, no vibration computed).
+  std::vector<aircraft::AirframeMode> modes;
+  double vibration_tolerance = 1e-6;  // relative change of the modal amplitudes per pass
+  int vibration_passes = 50;
   TrimSettings settings;
   double reference_length() const { return rotors.empty() ? 1.0 : rotors.front().radius; }
   double weight() const { return mass * gravity; }
@@ -97,6 +105,24 @@ struct RotorLoads {
   // air's velocity, m/s), and the induced power it costs at this thrust, T (-v_int . up) (W).
   Eigen::Vector3d interference_velocity = Eigen::Vector3d::Zero();
   double interference_power = 0;
+  // Of which the other rotors' vortex wakes at this rotor's blades (W): counted in the rotor
+  // solution's own induced power too (its inflow includes them).
+  double wake_interference_power = 0;
+};
+
+// The airframe's N/rev vibration from one rotor's hub loads (seed section 2.1): at the harmonics
+// n of that rotor (multiples of its blade number, > 0; frequency n omega), Re(a e^{i n psi}).
+struct VibrationResponse {
+  std::string rotor;
+  double omega = 0;                 // rad/s
+  Eigen::VectorXi harmonics;
+  Eigen::MatrixXcd hub_loads;       // harmonics x 6: [F (N), M about the hub (N m)], body axes
+  Eigen::MatrixXcd modal;           // harmonics x modes: the modal coordinates from these loads
+  std::vector<std::string> points;  // the points of every mode's point_shape, first seen first
+  std::vector<Eigen::MatrixXcd> point_acceleration;  // per point: harmonics x 3, m/s^2, body
+  // The vibratory hub motion this rotor's solution saw (harmonics x 6, body axes, m and rad;
+  // zero with feedback none) and its mast-bending cyclic pitch (harmonics x 2: 1c, 1s, rad).
+  Eigen::MatrixXcd hub_motion, mast_pitch;
 };
 
 struct AircraftSolution {
@@ -117,8 +143,13 @@ struct AircraftSolution {
   Eigen::Vector3d residual_force = Eigen::Vector3d::Zero();    // sum of all: zero at trim
   Eigen::Vector3d residual_moment = Eigen::Vector3d::Zero();
   double power = 0;     // W, sum over the rotors
+  double engine_power = 0;  // W: power / the transmission efficiency
   double weight = 0;    // N
   double load_factor = 0;  // |applied non-gravity force| / W
+  // With airframe modes: the vibration from each rotor's loads, and the passes of the coupled
+  // rotor-airframe iteration of the last evaluation (1 without feedback).
+  std::vector<VibrationResponse> vibration;
+  int vibration_passes = 0;
   SolverStatus status = SolverStatus::max_iterations;
   std::string message;
 };

@@ -25,11 +25,61 @@ Eigen::Matrix3d tpp_axes(double beta1c, double beta1s) {
 }
 }  // namespace
 
+HubLoads RotorSolver::hub_loads() const {
+  const rotor::RotorModel& m = *problem_.rotor;
+  const int J = hb_->azimuth_steps(), N = m.blades, L = hb_->harmonics();
+  const bool mirror = m.rotation == rotor::Rotation::clockwise;
+  std::vector<aero::SectionLoads> sec(m.points.size());
+  HubLoads hub;
+  // Hub reactions: sum over the N blades at psi_m = psi + 2 pi m / N, from the motion harmonics.
+  hub.history.resize(J, 6);
+  for (int j = 0; j < J; ++j) {
+    const double psi = hb_->azimuth(j);
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+    for (int b = 0; b < N; ++b) {
+      const auto r = root_loads_at(psi + 2.0 * pi * b / N, sec);
+      F += r.force;
+      M += r.moment;
+    }
+    F /= pi;
+    M /= pi;
+    const double ys = mirror ? -1.0 : 1.0;  // clockwise: report in the aircraft's shaft axes
+    hub.history.row(j) << F.x(), ys * F.y(), F.z(), ys * M.x(), M.y(), -M.z();
+  }
+  const Eigen::VectorXd mean = hub.history.colwise().mean();
+  hub.CH = mean[0]; hub.CY = mean[1]; hub.CT = mean[2];
+  hub.CMx = mean[3]; hub.CMy = mean[4]; hub.CQ = mean[5];
+  // Harmonics at multiples of N (the hub filters the others), cosine / sine amplitudes.
+  std::vector<int> ns;
+  for (int k = 0; k * N <= L; ++k) ns.push_back(k * N);
+  const int H = static_cast<int>(ns.size());
+  hub.harmonic_numbers.resize(H);
+  hub.harmonics_cos = Eigen::MatrixXd::Zero(H, 6);
+  hub.harmonics_sin = Eigen::MatrixXd::Zero(H, 6);
+  for (int h = 0; h < H; ++h) {
+    hub.harmonic_numbers[h] = ns[h];
+    for (int j = 0; j < J; ++j) {
+      const double psi = hb_->azimuth(j);
+      const double c = std::cos(ns[h] * psi), sn = std::sin(ns[h] * psi);
+      const double scale = ns[h] == 0 ? 1.0 / J : 2.0 / J;
+      hub.harmonics_cos.row(h) += scale * c * hub.history.row(j);
+      hub.harmonics_sin.row(h) += scale * sn * hub.history.row(j);
+    }
+  }
+  return hub;
+}
+
+RotorSolution RotorSolver::wake_only() const {
+  RotorSolution s;
+  s.blades = problem_.rotor->blades;
+  problem_.inflow->report_wake(*this, inflow_state_, s.wake);
+  return s;
+}
+
 RotorSolution RotorSolver::solution() const {
   const auto& m = *problem_.rotor;
   RotorSolution s;
   const int J = hb_->azimuth_steps();
-  const int L = hb_->harmonics();
   const int P = static_cast<int>(m.points.size());
   const int n = blade_->dof_count();
   const int N = m.blades;
@@ -163,41 +213,8 @@ RotorSolution RotorSolver::solution() const {
     }
   }
 
-  // Hub reactions: sum over the N blades at psi_m = psi + 2 pi m / N, from the motion harmonics.
-  s.hub.history.resize(J, 6);
-  for (int j = 0; j < J; ++j) {
-    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
-    for (int b = 0; b < N; ++b) {
-      const auto r = root_loads_at(s.psi[j] + 2.0 * pi * b / N, sec);
-      F += r.force;
-      M += r.moment;
-    }
-    F /= pi;
-    M /= pi;
-    const double ys = mirror ? -1.0 : 1.0;  // clockwise: report in the aircraft's shaft axes
-    s.hub.history.row(j) << F.x(), ys * F.y(), F.z(), ys * M.x(), M.y(), -M.z();
-  }
-  const Eigen::VectorXd mean = s.hub.history.colwise().mean();
-  s.hub.CH = mean[0]; s.hub.CY = mean[1]; s.hub.CT = mean[2];
-  s.hub.CMx = mean[3]; s.hub.CMy = mean[4]; s.hub.CQ = mean[5];
-  // Harmonics at multiples of N (the hub filters the others), cosine / sine amplitudes.
-  {
-    std::vector<int> ns;
-    for (int k = 0; k * N <= L; ++k) ns.push_back(k * N);
-    const int H = static_cast<int>(ns.size());
-    s.hub.harmonic_numbers.resize(H);
-    s.hub.harmonics_cos = Eigen::MatrixXd::Zero(H, 6);
-    s.hub.harmonics_sin = Eigen::MatrixXd::Zero(H, 6);
-    for (int h = 0; h < H; ++h) {
-      s.hub.harmonic_numbers[h] = ns[h];
-      for (int j = 0; j < J; ++j) {
-        const double c = std::cos(ns[h] * s.psi[j]), sn = std::sin(ns[h] * s.psi[j]);
-        const double scale = ns[h] == 0 ? 1.0 / J : 2.0 / J;
-        s.hub.harmonics_cos.row(h) += scale * c * s.hub.history.row(j);
-        s.hub.harmonics_sin.row(h) += scale * sn * s.hub.history.row(j);
-      }
-    }
-  }
+  s.hub = hub_loads();
+
   // Tip-path-plane axes (flapping in the rotor's own frame; mirrored lateral for clockwise).
   {
     const double b1s = mirror ? -s.beta1s : s.beta1s;
@@ -215,6 +232,7 @@ RotorSolution RotorSolver::solution() const {
   const double k = N / (pi * J);
   s.power.total = s.CP;
   s.power.induced = k * P_induced;
+  if (point_.external_inflow) s.inflow_interference = *point_.external_inflow;
   s.power.profile = k * P_profile;
   s.power.climb = problem_.climb * s.hub.CT;
   // Parasite (propulsive) power closes the energy balance; ~ mu C_X in steady flight.

@@ -32,6 +32,12 @@ struct OperatingPoint {
   // Set: the aircraft's hub condition; unset: the problem's wind-tunnel condition (mu, climb
   // and the shaft angle).
   std::optional<HubCondition> hub;
+  // The airframe's vibratory hub motion at this point (null: none; seed Part II section 2.1).
+  std::shared_ptr<const rotor::HubVibration> vibration;
+  // Inflow induced by other rotors' vortex wakes (null: none): lambda, positive down through
+  // the disk, at the model's radial points (rows) and the J solution azimuths (columns), added
+  // to this rotor's own induced inflow (rotor-rotor interference, seed Part II section 1.2).
+  std::shared_ptr<const Eigen::MatrixXd> external_inflow;
 };
 
 // Where a rotor sits on the aircraft (seed Part II section 1): the hub position in body axes F

@@ -94,6 +94,9 @@ struct RotorSolution {
   double kappa_x = 0, kappa_y = 0; // linear inflow gradients (zero for uniform)
   Eigen::MatrixXd inflow_induced;  // lambda_i(r, psi)
   Eigen::MatrixXd inflow_total;    // lambda(r, psi) = mu_z + lambda_i
+  // The part of lambda_i induced by other rotors' vortex wakes (empty without: rotor-rotor
+  // interference of an aircraft, OperatingPoint::external_inflow).
+  Eigen::MatrixXd inflow_interference;
   // Section aerodynamics over (r, psi)
   Eigen::MatrixXd alpha;           // angle of attack, rad
   Eigen::MatrixXd mach;

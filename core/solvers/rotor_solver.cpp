@@ -30,6 +30,7 @@ rotor::FlightCondition RotorSolver::flight_at(const OperatingPoint& op) const {
   rotor::FlightCondition f;
   const double alpha = op.shaft_angle;
   f.shaft_angle = alpha;
+  f.vibration = op.vibration;
   if (op.hub) {
     f.mu_x = op.hub->mu_x;
     f.mu_y = op.hub->mu_y;
@@ -97,9 +98,51 @@ SolveInfo RotorSolver::solve(const OperatingPoint& op, const Monitor& monitor) {
   return last_info_;
 }
 
+rotor::InflowField RotorSolver::with_external_inflow(const rotor::InflowField& own) const {
+  const auto& ext = point_.external_inflow;
+  if (!ext) return own;
+  // The field as a table at the radial points and the J azimuths (the momentum models' linear
+  // variation sampled there), plus the other rotors' inflow.
+  const auto& points = problem_.rotor->points;
+  const int J = hb_->azimuth_steps();
+  auto table = std::make_shared<Eigen::MatrixXd>(static_cast<Eigen::Index>(points.size()), J);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int j = 0; j < J; ++j)
+      (*table)(static_cast<Eigen::Index>(i), j) =
+          own.steady_induced(static_cast<int>(i), points[i].r, hb_->azimuth(j)) +
+          (*ext)(static_cast<Eigen::Index>(i), j);
+  rotor::InflowField field = own;
+  field.table = std::move(table);
+  return field;
+}
+
+double RotorSolver::external_inflow_power() const {
+  const auto& ext = point_.external_inflow;
+  if (!ext) return 0.0;
+  const auto& m = *problem_.rotor;
+  const int J = hb_->azimuth_steps();
+  std::vector<aero::SectionLoads> sec(m.points.size());
+  double sum = 0.0;
+  for (int j = 0; j < J; ++j) {
+    sections(j, sec, nullptr);
+    for (std::size_t i = 0; i < m.points.size(); ++i)
+      sum += m.points[i].weight * (*ext)(static_cast<Eigen::Index>(i), j) * sec[i].fz;
+  }
+  return m.blades / (pi * J) * sum;
+}
+
 inflow::MotionOutcome RotorSolver::solve_motion(const rotor::InflowField& inflow,
                                                 const Monitor& monitor) {
-  blade_->set_condition(flight_, point_.controls, inflow);
+  if (point_.external_inflow) {
+    const auto& e = *point_.external_inflow;
+    require(e.rows() == static_cast<Eigen::Index>(problem_.rotor->points.size()) &&
+                e.cols() == hb_->azimuth_steps(),
+            "external_inflow", std::to_string(e.rows()) + " x " + std::to_string(e.cols()),
+            "the rotor's radial points x azimuth steps");
+    blade_->set_condition(flight_, point_.controls, with_external_inflow(inflow));
+  } else {
+    blade_->set_condition(flight_, point_.controls, inflow);
+  }
   const auto hb = hb_->solve(monitor);
   if (hb.status != SolverStatus::diverged && hb.status != SolverStatus::interrupted)
     loads_ = compute_mean_loads();

@@ -33,6 +33,15 @@ class RotorSolver final : public inflow::RotorCoupling {
 
   // Full post-processing of the last solve.
   RotorSolution solution() const;
+  // The hub reactions of the last solve over the azimuth and their harmonics at multiples of
+  // the blade number (coefficients; the airframe vibration's excitation).
+  HubLoads hub_loads() const;
+  // Only the wake of the last solve (what wake_induced_velocity needs), without the rest of
+  // the post-processing; empty (present = false) for the momentum models.
+  RotorSolution wake_only() const;
+  // The power coefficient of the other rotors' inflow (OperatingPoint::external_inflow) at the
+  // last solve: N / (pi J) sum lambda_ext f_z over the points and azimuths (0 without one).
+  double external_inflow_power() const;
 
   // Hold the vortex-wake geometry (no rebuild with thrust / inflow) while true; the trim holds
   // it during its Jacobian increments.
@@ -65,6 +74,8 @@ class RotorSolver final : public inflow::RotorCoupling {
 
  private:
   rotor::FlightCondition flight_at(const OperatingPoint& op) const;
+  // The inflow model's field with the other rotors' inflow added (the field itself without).
+  rotor::InflowField with_external_inflow(const rotor::InflowField& own) const;
   MeanLoads compute_mean_loads() const;
   // One blade's root loads at any azimuth from the present motion harmonics (sec: workspace).
   rotor::RootLoads root_loads_at(double psi, std::vector<aero::SectionLoads>& sec) const;

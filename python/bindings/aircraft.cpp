@@ -24,7 +24,9 @@ void bind_aircraft(py::module_& m) {
       .def_readonly("velocity", &LocalFlow::velocity, "m/s relative to the air, body axes")
       .def_readonly("alpha", &LocalFlow::alpha)
       .def_readonly("beta", &LocalFlow::beta)
-      .def_readonly("q", &LocalFlow::q);
+      .def_readonly("q", &LocalFlow::q, "Pa, with the wake fluctuation's 1/2 rho sigma^2")
+      .def_readonly("wake_mean_square", &LocalFlow::wake_mean_square,
+                    "m^2/s^2: the mean square of the rotor wake's velocity fluctuation here");
   py::class_<ComponentLoads>(m, "ComponentLoads")
       .def_readonly("name", &ComponentLoads::name)
       .def_readonly("flow", &ComponentLoads::flow)
@@ -41,12 +43,31 @@ void bind_aircraft(py::module_& m) {
       .def_readonly("radius", &RotorLoads::radius)
       .def_readonly("omega", &RotorLoads::omega)
       .def_readonly("interference_velocity", &RotorLoads::interference_velocity)
-      .def_readonly("interference_power", &RotorLoads::interference_power);
+      .def_readonly("interference_power", &RotorLoads::interference_power)
+      .def_readonly("wake_interference_power", &RotorLoads::wake_interference_power,
+                    "W: the part from other rotors' vortex wakes at the blades (also in the "
+                    "rotor's own induced power)");
   py::class_<FlightState>(m, "FlightState")
       .def_readonly("speed", &FlightState::speed)
       .def_readonly("flight_path_angle", &FlightState::flight_path_angle)
       .def_readonly("sideslip", &FlightState::sideslip)
       .def_readonly("turn_rate", &FlightState::turn_rate);
+  using solvers::VibrationResponse;
+  py::class_<VibrationResponse>(m, "VibrationResponse",
+                                "the airframe's N/rev vibration from one rotor's hub loads")
+      .def_readonly("rotor", &VibrationResponse::rotor)
+      .def_readonly("omega", &VibrationResponse::omega, "rad/s")
+      .def_readonly("harmonics", &VibrationResponse::harmonics, "per rev of this rotor")
+      .def_readonly("hub_loads", &VibrationResponse::hub_loads,
+                    "harmonics x 6 complex: F (N), M about the hub (N m), body axes")
+      .def_readonly("modal", &VibrationResponse::modal, "harmonics x modes, complex")
+      .def_readonly("points", &VibrationResponse::points)
+      .def_readonly("point_acceleration", &VibrationResponse::point_acceleration,
+                    "per point: harmonics x 3 complex, m/s^2, body axes")
+      .def_readonly("hub_motion", &VibrationResponse::hub_motion,
+                    "harmonics x 6 complex: the hub motion the rotor saw (m, rad), body axes")
+      .def_readonly("mast_pitch", &VibrationResponse::mast_pitch,
+                    "harmonics x 2 complex: the mast-bending cyclic pitch 1c, 1s (rad)");
   py::class_<AircraftSolution>(m, "AircraftSolution")
       .def_readonly("name", &AircraftSolution::name)
       .def_readonly("trim", &AircraftSolution::trim)
@@ -66,8 +87,11 @@ void bind_aircraft(py::module_& m) {
       .def_readonly("residual_force", &AircraftSolution::residual_force)
       .def_readonly("residual_moment", &AircraftSolution::residual_moment)
       .def_readonly("power", &AircraftSolution::power)
+      .def_readonly("engine_power", &AircraftSolution::engine_power)
       .def_readonly("weight", &AircraftSolution::weight)
       .def_readonly("load_factor", &AircraftSolution::load_factor)
+      .def_readonly("vibration", &AircraftSolution::vibration)
+      .def_readonly("vibration_passes", &AircraftSolution::vibration_passes)
       .def_readonly("status", &AircraftSolution::status)
       .def_readonly("message", &AircraftSolution::message);
   m.def(

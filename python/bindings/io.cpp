@@ -50,6 +50,7 @@ void bind_io(py::module_& m) {
   bind_enum<InboardSheet>(m);
   bind_enum<TrimType>(m);
   bind_enum<aircraft::Mixing>(m);
+  bind_enum<rotor::VibrationFeedback>(m);
   bind_enum<TrimTarget>(m);
   bind_enum<TrimVariable>(m);
   bind_enum<stability::StabilityMethod>(m);
@@ -101,6 +102,12 @@ void bind_io(py::module_& m) {
   bind_options<aircraft::TailOptions>(m, "Tail",
                                       "Tail surface (case 'airframe.horizontal_tail', "
                                       "'airframe.vertical_tail').");
+  bind_options<aircraft::ModeHubShapeOptions>(
+      m, "ModeHubShape", "A mode's shape at a hub (case 'airframe.modes[].hub_shapes[]').");
+  bind_options<aircraft::ModePointShapeOptions>(
+      m, "ModePointShape", "A mode's shape at a point (case 'airframe.modes[].point_shapes[]').");
+  bind_options<aircraft::AirframeModeOptions>(
+      m, "AirframeMode", "An airframe elastic mode (case 'airframe.modes[]').");
   bind_options<aircraft::AirframeOptions>(m, "Airframe", "Airframe (case 'airframe').");
   bind_options<stability::StabilityOptions>(
       m, "StabilityOptions", "Stability analysis options (case 'stability').");

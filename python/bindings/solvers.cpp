@@ -138,6 +138,7 @@ void bind_solvers(py::module_& m) {
   RC_FIELD(dof_history); RC_FIELD(beta0); RC_FIELD(beta1c); RC_FIELD(beta1s); RC_FIELD(zeta0);
   RC_FIELD(zeta1c); RC_FIELD(zeta1s); RC_FIELD(lambda_i_mean); RC_FIELD(lambda_mean);
   RC_FIELD(kappa_x); RC_FIELD(kappa_y); RC_FIELD(inflow_induced); RC_FIELD(inflow_total);
+  RC_FIELD(inflow_interference);
   RC_FIELD(alpha); RC_FIELD(mach); RC_FIELD(cl); RC_FIELD(cd); RC_FIELD(cm); RC_FIELD(lift);
   RC_FIELD(drag); RC_FIELD(moment); RC_FIELD(fz); RC_FIELD(fx); RC_FIELD(fr); RC_FIELD(u_T);
   RC_FIELD(u_P); RC_FIELD(u_R); RC_FIELD(circulation); RC_FIELD(hub); RC_FIELD(blade_loads); RC_FIELD(power); RC_FIELD(CP);

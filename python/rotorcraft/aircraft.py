@@ -73,11 +73,13 @@ class AircraftSolution:
 
     def component_loads(self) -> dict[str, dict[str, Any]]:
         """Each airframe component's force and moment (body axes, about the c.g.), its local
-        angle of attack and sideslip (deg) and dynamic pressure (Pa)."""
+        angle of attack and sideslip (deg), dynamic pressure (Pa; with a vortex wake it includes
+        1/2 rho sigma^2 of the wake's velocity fluctuation) and that sigma^2 (m^2/s^2)."""
         return {c.name: {"force": np.asarray(c.loads.force),
                          "moment": np.asarray(c.loads.moment),
                          "alpha_deg": math.degrees(c.flow.alpha),
-                         "beta_deg": math.degrees(c.flow.beta), "q": float(c.flow.q)}
+                         "beta_deg": math.degrees(c.flow.beta), "q": float(c.flow.q),
+                         "wake_mean_square": float(c.flow.wake_mean_square)}
                 for c in self._core.components}
 
     def equilibrium(self) -> dict[str, np.ndarray]:
@@ -108,6 +110,7 @@ class AircraftSolution:
             "status": self.status,
             "iterations": int(c.trim.iterations),
             "power_W": float(c.power),
+            "engine_power_W": float(c.engine_power),
             "pitch_attitude_deg": math.degrees(c.pitch),
             "roll_attitude_deg": math.degrees(c.roll),
             "speed_m_s": float(f.speed),
@@ -131,11 +134,17 @@ class AircraftSolution:
             if speed > 0:
                 drag += -float(np.dot(np.asarray(comp.loads.force), v)) / speed
         out["airframe_drag_N"] = drag
+        # The engine's torque on its shaft (aircraft.engine_gear_ratio given).
+        gear = (self.case.to_core(validate=False).aircraft.engine_gear_ratio
+                if self.case is not None else None)
+        if gear is not None and math.isfinite(gear) and c.rotor_loads:
+            out["engine_torque_Nm"] = float(c.engine_power) / (gear * float(c.rotor_loads[0].omega))
         # Rotor-rotor interference power: the induced power the other rotors' wakes cost each
         # rotor at its thrust, T (-v_int . thrust axis) (rotors[].installation.interference).
         out["interference_power_W"] = float(sum(rl.interference_power for rl in c.rotor_loads))
         for rl in c.rotor_loads:
             out[f"{rl.name}.power_W"] = float(rl.power)
+            out[f"{rl.name}.shaft_torque_Nm"] = float(rl.power) / float(rl.omega)
             out[f"{rl.name}.interference_power_W"] = float(rl.interference_power)
         for name, sol in self.rotors.items():
             for key, value in sol.summary().items():
@@ -160,6 +169,9 @@ class AircraftSolution:
                 scale = float(rl.power) / cp
                 induced += summary[f"{rl.name}.CP_induced"] * scale
                 profile += summary[f"{rl.name}.CP_profile"] * scale
+            # Another rotor's vortex wake at this rotor's blades is in its own induced power
+            # and in the interference power: counted once, as interference.
+            induced -= float(rl.wake_interference_power)
         V = np.asarray(c.velocity)
         parasite = -sum(float(np.dot(np.asarray(comp.loads.force), V)) for comp in c.components)
         f = c.flight

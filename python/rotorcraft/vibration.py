@@ -68,9 +68,10 @@ def hub_load_harmonics(solution: Any, rotor: str) -> tuple[np.ndarray, np.ndarra
     # e^{i n psi} form: c cos + s sin = Re((c - i s) e^{i n psi}).
     coeff = np.asarray(hub.harmonics_cos) - 1j * np.asarray(hub.harmonics_sin)
     col = {name: coeff[:, cols.index(name)] for name in ("CH", "CY", "CT", "CMx", "CMy", "CQ")}
-    # To shaft axes (y mirrored for a clockwise rotor), as the trim's mean loads are.
-    F_shaft = np.stack([Fs * col["CH"], m * Fs * col["CY"], Fs * col["CT"]], axis=1)
-    M_shaft = np.stack([m * Fs * R * col["CMx"], Fs * R * col["CMy"], -m * Fs * R * col["CQ"]],
+    # The hub history is in the aircraft's shaft axes already (y to the right for either sense
+    # of rotation); CQ is the torque, about -z for a counterclockwise rotor, +z for clockwise.
+    F_shaft = np.stack([Fs * col["CH"], Fs * col["CY"], Fs * col["CT"]], axis=1)
+    M_shaft = np.stack([Fs * R * col["CMx"], Fs * R * col["CMy"], -m * Fs * R * col["CQ"]],
                        axis=1)
     out = np.concatenate([F_shaft @ S, M_shaft @ S], axis=1)  # S^T v per row: v @ S
     return np.asarray(hub.harmonic_numbers), out
@@ -83,7 +84,45 @@ def _vector(value: Any, n: int, what: str) -> np.ndarray:
     return a
 
 
-def airframe_vibration(solution: Any, modes: Sequence[Mapping[str, Any]], *,
+def _case_form(mode: Mapping[str, Any]) -> dict[str, Any]:
+    """A mode given with the case file's lists (``hub_shapes: [{rotor, shape}]``,
+    ``point_shapes: [{point, shape}]``) in the mapping form used here."""
+    out = dict(mode)
+    for key, name in (("hub_shapes", "rotor"), ("point_shapes", "point")):
+        value = mode.get(key, {})
+        if isinstance(value, Sequence) and not isinstance(value, (str, bytes)):
+            out[key] = {e[name]: e["shape"] for e in value}
+    return out
+
+
+def _from_solution(solution: Any, rotor: str, harmonics: Sequence[int] | None
+                   ) -> AirframeVibration:
+    """The vibration the aircraft's periodic solution computed with the case's
+    ``airframe.modes`` (consistent with the hub motion fed back into the rotors): the parts of
+    every rotor turning at ``rotor``'s speed, summed at ``rotor``'s harmonic numbers."""
+    responses = {r.rotor: r for r in solution._core.vibration}
+    ref = responses[rotor]
+    numbers = np.asarray([int(n) for n in np.asarray(ref.harmonics)
+                          if harmonics is None or n in harmonics], int)
+    modal = np.zeros((len(numbers), np.asarray(ref.modal).shape[1]), complex)
+    acceleration: dict[str, np.ndarray] = {}
+    for r in responses.values():
+        if abs(r.omega - ref.omega) > 1e-9 * ref.omega:
+            continue
+        row = {int(n): i for i, n in enumerate(np.asarray(r.harmonics))}
+        pick = [(j, row[int(n)]) for j, n in enumerate(numbers) if int(n) in row]
+        r_modal = np.asarray(r.modal)
+        for j, i in pick:
+            modal[j] += r_modal[i]
+        for point, acc in zip(r.points, r.point_acceleration):
+            a = acceleration.setdefault(point, np.zeros((len(numbers), 3), complex))
+            acc = np.asarray(acc)
+            for j, i in pick:
+                a[j] += acc[i]
+    return AirframeVibration(rotor, numbers, float(ref.omega), modal, acceleration)
+
+
+def airframe_vibration(solution: Any, modes: Sequence[Mapping[str, Any]] | None = None, *,
                        rotor: str | None = None, omega: float | None = None,
                        harmonics: Sequence[int] | None = None) -> AirframeVibration:
     """The airframe's vibratory response to the rotors' hub loads at the harmonics of
@@ -94,7 +133,10 @@ def airframe_vibration(solution: Any, modes: Sequence[Mapping[str, Any]], *,
         solution: a trimmed ``AircraftSolution``.
         modes: the elastic modes, each ``{"frequency_hz", "generalized_mass_kg",
             "damping_ratio", "hub_shapes": {rotor: [6]}, "point_shapes": {point: [3]}}`` (a
-            rotor not in ``hub_shapes`` does not excite the mode; ``name`` optional).
+            rotor not in ``hub_shapes`` does not excite the mode; ``name`` optional; the case
+            file's list form ``hub_shapes: [{rotor, shape}]`` is accepted too). None: the
+            case's ``airframe.modes`` as the trim solved them, with the hub motion fed back
+            into the rotors that ask for it (``installation.vibration_feedback``).
         rotor: the rotor whose harmonics (multiples of its blade number) are computed; its
             loads and those of every rotor with the same speed excite the modes.
         omega: the rotor speed in rad/s (default: from the solution).
@@ -107,8 +149,13 @@ def airframe_vibration(solution: Any, modes: Sequence[Mapping[str, Any]], *,
     rotor = rotor or names[0]
     if rotor not in names:
         raise ValueError(f"rotor: got {rotor!r}; expected one of {names}")
+    if modes is None:
+        if not list(solution._core.vibration):
+            raise ValueError("modes: the case has no airframe.modes; give the elastic modes")
+        return _from_solution(solution, rotor, harmonics)
     if not modes:
         raise ValueError("modes: give at least one elastic mode")
+    modes = [_case_form(m) for m in modes]
     n_ref, _ = hub_load_harmonics(solution, rotor)
     if omega is None:
         omega = _rotor_speed(solution, rotor)

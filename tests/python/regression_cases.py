@@ -50,8 +50,10 @@ def _elastic(hub: str, modes: int = 3, follow_trim: bool = False) -> Callable[[]
 # Examples added after the architecture change, for another analysis (no summary before it):
 # ground_resonance and seed_ground_resonance are stability cases (tests/python/test_stability.py,
 # notebooks/ground_resonance.ipynb).
-# uh60a: an aircraft (free flight, AircraftSolution), checked by test_aircraft_free_flight.py.
-_NOT_IN_REGRESSION = {"ground_resonance", "seed_ground_resonance", "uh60a", "tandem", "tiltrotor"}
+# uh60a, tandem, coaxial, side_by_side, tiltrotor: aircraft (free flight, AircraftSolution),
+# checked by test_aircraft_*.py.
+_NOT_IN_REGRESSION = {"ground_resonance", "seed_ground_resonance", "uh60a", "tandem", "coaxial",
+                      "side_by_side", "tiltrotor"}
 
 # name -> (case builder, trim?)
 CASES: dict[str, tuple[Callable[[], dict], bool]] = {}

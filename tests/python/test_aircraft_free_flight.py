@@ -162,6 +162,33 @@ def test_power_limited_climb_finds_the_flight_path_angle(level):
         assert given[key] == pytest.approx(summary[key], abs=1e-3), key
 
 
+def test_engine_power_and_torques(level):
+    # The transmission's efficiency and the engine's gear ratio (seed Part II section 1.3): the
+    # engine delivers power / efficiency; its torque is that over r_E Omega_1; each rotor's
+    # shaft torque is its power over its speed. A power-limited trim takes the available power
+    # as the engine's: at the level flight's engine power it stays level (the flight-path angle
+    # within 0.01 deg).
+    eta, r_E = 0.95, 80.0
+    s = rc.trim(uh60(**{"operating.speed": 40.0, "aircraft.transmission_efficiency": eta,
+                        "aircraft.engine_gear_ratio": r_E}), progress=False)
+    assert s.converged, s.message
+    summary = s.summary()
+    assert summary["power_W"] == pytest.approx(level.summary()["power_W"], rel=1e-12)
+    assert summary["engine_power_W"] == pytest.approx(summary["power_W"] / eta, rel=1e-12)
+    omega = {r.name: r.omega for r in s._core.rotor_loads}
+    assert summary["engine_torque_Nm"] == pytest.approx(
+        summary["engine_power_W"] / (r_E * omega["main"]), rel=1e-12)
+    for name in ("main", "tail"):
+        assert summary[f"{name}.shaft_torque_Nm"] == pytest.approx(
+            summary[f"{name}.power_W"] / omega[name], rel=1e-12)
+    assert "engine_torque_Nm" not in level.summary()  # no gear ratio given
+    limited = rc.trim(uh60(**{"operating.speed": 40.0, "aircraft.transmission_efficiency": eta,
+                              "operating.power_available_W": summary["engine_power_W"]}),
+                      progress=False)
+    assert limited.converged, limited.message
+    assert abs(limited.summary()["flight_path_angle_deg"]) < 0.01
+
+
 def test_sideslip_trims_with_a_lateral_velocity():
     s = rc.trim(uh60(**{"operating.speed": 30.0, "operating.sideslip_deg": 5.0}), progress=False)
     assert s.converged, s.message

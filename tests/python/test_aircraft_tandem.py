@@ -118,6 +118,22 @@ def test_bad_interference_names_the_key(value, message):
     assert message in str(err.value)
 
 
+@pytest.mark.parametrize("speed", [1.0, 40.0], ids=["hover", "40 m/s"])
+def test_coaxial_example_trims(speed):
+    # The built-in coaxial example (the configuration of `coaxial` below as a case file): it
+    # trims, the equilibrium holds from the reported loads, the lower rotor pays the
+    # interference power of the upper rotor's downflow and the upper rotor none.
+    s = rc.trim(rc.load_case(rc.examples.load("coaxial"), overrides={"operating.speed": speed}),
+                progress=False)
+    assert s.converged, s.message
+    summary = s.summary()
+    force = sum(r["force"] for r in s.rotor_loads().values()) + sum(
+        c["force"] for c in s.component_loads().values()) + s.equilibrium()["gravity_force"]
+    assert np.max(np.abs(force)) < EPS * summary["weight_N"]
+    assert summary["upper.interference_power_W"] == 0.0
+    assert summary["lower.interference_power_W"] > 0.0
+
+
 def coaxial(**overrides):
     """The tandem example's rotors stacked on one shaft line, 1.5 m (0.18 R) apart, the lower in
     the upper's wake (K = 1: its induced velocity as at the upper disk; the upper sees none: the

@@ -8,8 +8,10 @@ main rotor's wake): the stabilator's dynamic pressure and angle of attack equal 
 flight velocity plus the wake velocity recomputed here with Solution.wake.induced_velocity (the
 mean over the J azimuths) at the stabilator's position in the main rotor's hub frame (1e-9:
 the same Biot-Savart sums by another path; the analysis averages J / N azimuths, exact since
-the wake of identical blades is N/rev periodic). And the vortex wake's velocity there differs
-from the momentum estimate (it is the point of computing it).
+the wake of identical blades is N/rev periodic), the dynamic pressure with the wake's mean-square
+fluctuation sigma^2 (q = 1/2 rho (|u|^2 + sigma^2), seed section 1.2; sigma^2 recomputed from the
+velocity at each of the J azimuths). And the vortex wake's velocity there differs from the
+momentum estimate (it is the point of computing it).
 """
 
 from __future__ import annotations
@@ -46,11 +48,18 @@ def test_stabilator_flow_is_the_wake_velocity_computed_there(wake_trim):
     S = shaft_from_body(math.radians(main["installation"]["shaft_tilt_deg"]), 0.0)
     tail = np.array(data["airframe"]["horizontal_tail"]["position"])
     point = (S @ (tail - hub) / R)[None, :]  # counterclockwise rotor: no mirror
-    v_air = S.T @ s.rotors["main"].wake.induced_velocity(point)[0] * omega_R
+    wake = s.rotors["main"].wake
+    v_air = S.T @ wake.induced_velocity(point)[0] * omega_R
     u = np.asarray(s.velocity) - 1.0 * v_air  # K = 1; level flight, no angular velocity
+    # The wake's fluctuation about its mean over all J azimuths (seed section 1.2: it raises the
+    # mean dynamic pressure by 1/2 rho sigma^2).
+    samples = np.array([wake.induced_velocity(point, psi)[0] for psi in wake.psi_deg]) * omega_R
+    sigma2 = float(np.mean(np.sum((samples - samples.mean(axis=0)) ** 2, axis=1)))
     flow = s.component_loads()["horizontal_tail"]
     rho = 1.225
-    assert flow["q"] == pytest.approx(0.5 * rho * float(u @ u), rel=1e-9)
+    assert sigma2 > 0.0  # 0.008 m^2/s^2 here: 1/2 rho sigma^2 = 0.005 Pa of the 656
+    assert flow["wake_mean_square"] == pytest.approx(sigma2, rel=1e-9)
+    assert flow["q"] == pytest.approx(0.5 * rho * (float(u @ u) + sigma2), rel=1e-9)
     assert flow["alpha_deg"] == pytest.approx(math.degrees(math.atan2(u[2], u[0])), abs=1e-7)
 
 

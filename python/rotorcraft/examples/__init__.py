@@ -38,6 +38,10 @@ _EXAMPLES: dict[str, str] = {
     "geometry and inertia; airframe tables partly assumed: docs/examples/uh60a.md)",
     "tandem": "tandem helicopter with two counter-rotating UH-60A-like rotors, rear-rotor "
     "interference (layout, mass and interference factors assumed)",
+    "coaxial": "coaxial helicopter with two counter-rotating UH-60A-like rotors 0.18 R apart, "
+    "the lower in the upper's wake, yaw by differential collective (layout and mass assumed)",
+    "side_by_side": "side-by-side helicopter with two counter-rotating UH-60A-like rotors on "
+    "outriggers, roll by differential collective (layout, mass and inertia assumed)",
     "tiltrotor": "XV-15-like tiltrotor with a wing, nacelle angle from helicopter to airplane mode "
     "(aircraft.nacelle_angle_deg; published XV-15 sizes, the rest assumed)",
 }
