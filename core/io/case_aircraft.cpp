@@ -147,6 +147,7 @@ void airframe_modes(const Case& c, const std::vector<CaseRotor>& rotors,
            "none without airframe.modes: feeding the airframe's vibration back needs its "
            "elastic modes");
     p.rotors[i].vibration_feedback = f;
+    p.rotors[i].azimuth_offset = rotors[i].rotor.installation.azimuth_offset_deg * deg;
   }
 }
 

@@ -127,6 +127,7 @@ struct InstallationOptions {
   // aircraft.nacelle_angle_deg about it (position and shaft_tilt_deg are helicopter mode's).
   std::vector<double> nacelle_pivot;
   VibrationFeedback vibration_feedback = VibrationFeedback::none;
+  double azimuth_offset_deg = 0.0;  // the reference blade's azimuth when the first rotor's is 0
 };
 
 // One blade that differs from the others (case key rotor.blade_variations): its number 1..N and
@@ -386,6 +387,11 @@ void visit_fields(InstallationOptions& o, V& v) {
                     "to the rotor's N/rev loads); own: the hub motion from this rotor's own "
                     "loads (cross-coupling off); all: the motion from every rotor turning at "
                     "this speed (cross-coupling on; seed Part II section 2.1, Fig. 1)"});
+  v.number("azimuth_offset_deg", o.azimuth_offset_deg,
+           {.unit = "deg", .min = -360, .max = 360,
+            .doc = "the reference blade's azimuth when the first rotor's reference blade is at 0",
+            .note = "the phase between rotors of the same speed: their N/rev hub loads and hub "
+                    "motions add with it in the airframe vibration (a tandem's blade phasing)"});
 }
 
 template <class V>

@@ -39,9 +39,12 @@ VibrationResponse vibration_response(const AircraftProblem& p, std::size_t i,
   for (Eigen::Index k = 0; k < H; ++k) {
     const Eigen::Index h = rows[static_cast<std::size_t>(k)];
     r.harmonics[k] = hub.harmonic_numbers[h];
-    // c cos(n psi) + s sin(n psi) = Re((c - i s) e^{i n psi}).
+    // c cos(n psi) + s sin(n psi) = Re((c - i s) e^{i n psi}), psi = omega t + offset: in the
+    // aircraft's time the amplitude carries e^{i n offset}.
+    const cd phase = std::polar(1.0, hub.harmonic_numbers[h] * ar.azimuth_offset);
     Eigen::Matrix<cd, 6, 1> c;
-    for (int j = 0; j < 6; ++j) c[j] = cd(hub.harmonics_cos(h, j), -hub.harmonics_sin(h, j));
+    for (int j = 0; j < 6; ++j)
+      c[j] = phase * cd(hub.harmonics_cos(h, j), -hub.harmonics_sin(h, j));
     const Eigen::Matrix<cd, 3, 1> F(Fs * c[0], Fs * c[1], Fs * c[2]);
     const Eigen::Matrix<cd, 3, 1> M(Fs * ar.radius * c[3], Fs * ar.radius * c[4],
                                     -ar.mirror * Fs * ar.radius * c[5]);
@@ -109,9 +112,13 @@ std::shared_ptr<const rotor::HubVibration> hub_vibration(
     // rotor (a polar vector's y, an axial vector's x and z change sign), the linear part / R.
     const Eigen::Matrix<std::complex<double>, 3, 1> lin = S.cast<std::complex<double>>() * x.head<3>();
     const Eigen::Matrix<std::complex<double>, 3, 1> ang = S.cast<std::complex<double>>() * x.tail<3>();
+    // In the rotor's own azimuth psi = omega t + offset: Re(X e^{i n omega t}) = Re(X
+    // e^{-i n offset} e^{i n psi}).
+    const std::complex<double> to_rotor = std::polar(1.0, -n * ar.azimuth_offset);
     rotor::HubVibration::Amplitude a;
     a << lin[0] / ar.radius, m * lin[1] / ar.radius, lin[2] / ar.radius, m * ang[0], ang[1],
         m * ang[2], d1c, d1s;
+    a *= to_rotor;
     out->harmonics.push_back(n);
     out->amplitude.push_back(a);
   }

@@ -260,6 +260,7 @@ class AircraftModel {
         rl.force_scale = Fs;
         rl.radius = ar.radius;
         rl.omega = ar.omega;
+        rl.azimuth_offset = ar.azimuth_offset;
         rl.interference_velocity = interference;
         rl.interference_power = Fs * L.CT * (-interference.dot(rl.up));
         change = std::max(change, std::abs(rl.induced_velocity - v_induced[i]) / OR);

@@ -50,6 +50,7 @@ struct AircraftRotor {
   std::vector<double> interference;
   // The airframe's vibratory hub motion fed back into this rotor (seed section 2.1, Fig. 1).
   rotor::VibrationFeedback vibration_feedback = rotor::VibrationFeedback::none;
+  double azimuth_offset = 0;  // rad: the reference blade's azimuth at t = 0 (psi = Omega t + it)
 };
 
 struct FlightState {
@@ -101,6 +102,7 @@ struct RotorLoads {
   double force_scale = 0;              // rho pi R^2 (Omega R)^2, N: hub coefficients to SI
   double radius = 0;                   // m
   double omega = 0;                    // rotor speed, rad/s
+  double azimuth_offset = 0;           // rad: its azimuth is omega t + this
   // Rotor-rotor interference: the other rotors' induced velocity at this hub (body axes, the
   // air's velocity, m/s), and the induced power it costs at this thrust, T (-v_int . up) (W).
   Eigen::Vector3d interference_velocity = Eigen::Vector3d::Zero();
@@ -111,7 +113,8 @@ struct RotorLoads {
 };
 
 // The airframe's N/rev vibration from one rotor's hub loads (seed section 2.1): at the harmonics
-// n of that rotor (multiples of its blade number, > 0; frequency n omega), Re(a e^{i n psi}).
+// n of that rotor (multiples of its blade number, > 0; frequency n omega), Re(a e^{i n omega t})
+// in the aircraft's time (the rotor's azimuth is omega t + its azimuth offset).
 struct VibrationResponse {
   std::string rotor;
   double omega = 0;                 // rad/s

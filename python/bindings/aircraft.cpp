@@ -42,6 +42,7 @@ void bind_aircraft(py::module_& m) {
       .def_readonly("force_scale", &RotorLoads::force_scale)
       .def_readonly("radius", &RotorLoads::radius)
       .def_readonly("omega", &RotorLoads::omega)
+      .def_readonly("azimuth_offset", &RotorLoads::azimuth_offset)
       .def_readonly("interference_velocity", &RotorLoads::interference_velocity)
       .def_readonly("interference_power", &RotorLoads::interference_power)
       .def_readonly("wake_interference_power", &RotorLoads::wake_interference_power,

@@ -19,7 +19,8 @@ Conventions: body axes (x forward, y right, z down); a hub shape is the hub's mo
 displacement [x, y, z (m), roll, pitch, yaw (rad)] per unit of the modal coordinate, a point
 shape its displacement [x, y, z] (m); the hub loads are the rotor's force and moment on the
 airframe at the hub. Harmonic n has the time dependence Re(a e^{i n Omega t}) with Omega the
-rotor's speed and psi = Omega t the reference blade's azimuth (psi = 0 aft).
+rotor's speed and t the aircraft's time; the reference blade's azimuth is Omega t plus the
+rotor's ``installation.azimuth_offset_deg`` (psi = 0 aft).
 """
 
 from __future__ import annotations
@@ -56,7 +57,8 @@ class AirframeVibration:
 def hub_load_harmonics(solution: Any, rotor: str) -> tuple[np.ndarray, np.ndarray]:
     """The rotor's hub loads on the airframe at its transmitted harmonics, body axes, SI:
     (harmonic numbers, complex (harmonics, 6) array [Fx, Fy, Fz, Mx, My, Mz] about the hub),
-    the loads Re(F e^{i n psi})."""
+    the loads Re(F e^{i n Omega t}) (the rotor's azimuth psi = Omega t + its
+    installation.azimuth_offset_deg)."""
     loads = {r.name: r for r in solution._core.rotor_loads}
     if rotor not in loads:
         raise ValueError(f"rotor: got {rotor!r}; expected one of {sorted(loads)}")
@@ -65,8 +67,11 @@ def hub_load_harmonics(solution: Any, rotor: str) -> tuple[np.ndarray, np.ndarra
     S = np.asarray(rl.shaft_from_body)
     m, Fs, R = float(rl.mirror), float(rl.force_scale), float(rl.radius)
     cols = list(hub.columns)  # CH, CY, CT, CMx, CMy, CQ in the rotor's analysis frame
-    # e^{i n psi} form: c cos + s sin = Re((c - i s) e^{i n psi}).
-    coeff = np.asarray(hub.harmonics_cos) - 1j * np.asarray(hub.harmonics_sin)
+    # e^{i n psi} form: c cos + s sin = Re((c - i s) e^{i n psi}); psi = Omega t + the rotor's
+    # azimuth offset, so in the aircraft's time the amplitude carries e^{i n offset}.
+    numbers = np.asarray(hub.harmonic_numbers)
+    coeff = (np.asarray(hub.harmonics_cos) - 1j * np.asarray(hub.harmonics_sin)) * np.exp(
+        1j * numbers * float(rl.azimuth_offset))[:, None]
     col = {name: coeff[:, cols.index(name)] for name in ("CH", "CY", "CT", "CMx", "CMy", "CQ")}
     # The hub history is in the aircraft's shaft axes already (y to the right for either sense
     # of rotation); CQ is the torque, about -z for a counterclockwise rotor, +z for clockwise.

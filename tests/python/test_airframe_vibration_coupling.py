@@ -22,6 +22,7 @@ tests/cpp/rotor/test_hub_vibration.cpp.
 from __future__ import annotations
 
 import copy
+import math
 
 import numpy as np
 import pytest
@@ -127,15 +128,19 @@ def test_mast_bending_pitch(fed_back):
     assert np.abs(_hub_4p(s) - _hub_4p(fed_back)).max() > 1e-3 * np.abs(_hub_4p(fed_back)).max()
 
 
-def _tandem(feedback):
+TANDEM_MODES = [
+    {"name": "fuselage pitch bending", "frequency_hz": 14.0, "generalized_mass_kg": 800.0,
+     "damping_ratio": 0.02,
+     "hub_shapes": [{"rotor": "front", "shape": [0.0, 0.0, 1.0, 0.0, 0.1, 0.0]},
+                    {"rotor": "rear", "shape": [0.0, 0.0, -0.8, 0.0, 0.1, 0.0]}],
+     "point_shapes": [{"point": "cockpit", "shape": [0.0, 0.0, 1.2]}]}]
+
+
+def _tandem(feedback, rear_offset_deg=0.0):
     d = copy.deepcopy(rc.examples.load("tandem"))
+    d["rotors"][1]["installation"]["azimuth_offset_deg"] = rear_offset_deg
     d["operating"] = dict(d.get("operating", {}), speed=30.0)
-    d.setdefault("airframe", {})["modes"] = [
-        {"name": "fuselage pitch bending", "frequency_hz": 14.0, "generalized_mass_kg": 800.0,
-         "damping_ratio": 0.02,
-         "hub_shapes": [{"rotor": "front", "shape": [0.0, 0.0, 1.0, 0.0, 0.1, 0.0]},
-                        {"rotor": "rear", "shape": [0.0, 0.0, -0.8, 0.0, 0.1, 0.0]}],
-         "point_shapes": [{"point": "cockpit", "shape": [0.0, 0.0, 1.2]}]}]
+    d.setdefault("airframe", {})["modes"] = copy.deepcopy(TANDEM_MODES)
     for r in d["rotors"]:
         r["installation"]["vibration_feedback"] = feedback
     return rc.trim(rc.load_case(d), progress=False)
@@ -164,6 +169,23 @@ def test_tandem_cross_coupling_on_and_off():
     g_own = np.abs(rc.airframe_vibration(own).acceleration_g["cockpit"][0, 2])
     g_all = np.abs(rc.airframe_vibration(both).acceleration_g["cockpit"][0, 2])
     print(f"tandem cockpit 4/rev vertical: own {g_own:.4f} g, all {g_all:.4f} g")
+
+
+def test_azimuth_offset_phases_the_hub_loads():
+    # The rear rotor's reference blade 45 deg ahead: with the hubs held its own solution is the
+    # same, and its 4/rev loads in the aircraft's time carry e^{i 4 45 deg} = -1 (1e-12); the
+    # post-process agrees with the trim's vibration (1e-9).
+    zero, shifted = _tandem("none"), _tandem("none", rear_offset_deg=45.0)
+    assert zero.converged and shifted.converged
+    a = {r.rotor: np.asarray(r.hub_loads) for r in zero._core.vibration}["rear"]
+    b = {r.rotor: np.asarray(r.hub_loads) for r in shifted._core.vibration}["rear"]
+    n = np.asarray({r.rotor: r for r in zero._core.vibration}["rear"].harmonics)
+    expected = a * np.exp(1j * n * math.radians(45.0))[:, None]
+    assert np.abs(b - expected).max() < 1e-12 * np.abs(a).max() + 1e-9
+    v_case = rc.airframe_vibration(shifted)
+    ref = rc.airframe_vibration(shifted, TANDEM_MODES)
+    assert np.abs(v_case.acceleration["cockpit"] - ref.acceleration["cockpit"]).max() < (
+        1e-9 * np.abs(ref.acceleration["cockpit"]).max())
 
 
 @pytest.mark.parametrize("edit, key", [
