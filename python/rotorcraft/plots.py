@@ -43,6 +43,7 @@ __all__ = [
     "inflow_disk",
     "performance",
     "root_locus",
+    "vibration",
     "wake_geometry",
 ]
 
@@ -948,4 +949,59 @@ def root_locus(data: Any, ax: Any = None, *, units: str = "hz", title: str | Non
     if title:
         ax.set_title(title, fontsize=10)
     ax.grid(True, alpha=0.3)
+    return ax
+
+
+def vibration(results: Any, ax: Any = None, *, harmonic: int | None = None,
+              component: str = "magnitude", title: str | None = None) -> Any:
+    """The airframe's vibration at its points as grouped bars: one group per point, one bar per
+    result (e.g. the hub motion fed back or not), the acceleration in g at one harmonic.
+
+    Args:
+        results: an ``AirframeVibration`` (``rc.airframe_vibration``) or a mapping
+            label -> ``AirframeVibration``.
+        harmonic: the harmonic number (per rev; default: the first the results have, N/rev).
+        component: ``"magnitude"`` (the amplitude of the acceleration vector), or ``"x"``,
+            ``"y"``, ``"z"`` (body axes: forward, right, down).
+        title: the axes title (default: the harmonic).
+
+    Returns:
+        The matplotlib Axes.
+    """
+    items = dict(results) if isinstance(results, Mapping) else {"": results}
+    if not items:
+        raise ValueError("results: give at least one AirframeVibration")
+    axes = {"x": 0, "y": 1, "z": 2}
+    if component != "magnitude" and component not in axes:
+        raise ValueError(f"component: got {component!r}; expected 'magnitude', 'x', 'y' or 'z'")
+    first = next(iter(items.values()))
+    numbers = [int(n) for n in np.asarray(first.harmonic_numbers)]
+    if not numbers:
+        raise ValueError("results: the vibration has no harmonics")
+    n = numbers[0] if harmonic is None else int(harmonic)
+    points: list[str] = []
+    for v in items.values():
+        points += [p for p in v.acceleration_g if p not in points]
+    ax = _new_axes(ax, (max(4.5, 1.2 * len(points) * len(items)), 4.0))
+    width = 0.8 / len(items)
+    x = np.arange(len(points))
+    for k, (label, v) in enumerate(items.items()):
+        row = [int(m) for m in np.asarray(v.harmonic_numbers)]
+        if n not in row:
+            raise ValueError(f"harmonic: got {n}; {label or 'the result'} has {row}")
+        values = []
+        for p in points:
+            a = v.acceleration_g.get(p)
+            if a is None:
+                values.append(np.nan)
+                continue
+            a = np.asarray(a)[row.index(n)]
+            values.append(float(np.linalg.norm(np.abs(a))) if component == "magnitude"
+                          else float(np.abs(a[axes[component]])))
+        ax.bar(x + (k - (len(items) - 1) / 2) * width, values, width, label=label or None)
+    ax.set_xticks(x, points)
+    ax.set_ylabel(f"{n}/rev acceleration" + ("" if component == "magnitude" else
+                                              f" {component}") + " (g)")
+    _finish(ax, legend=len(items) > 1, unconverged_shown=False,
+            title=title if title is not None else f"airframe vibration, {n}/rev")
     return ax

@@ -293,3 +293,26 @@ def test_aircraft_trim_vs_speed_panels(aircraft_sweep, tmp_path):
     np.testing.assert_allclose(axes[4].get_lines()[0].get_ydata(),
                                aircraft_sweep["pitch_attitude_deg"].values)
     _check_png(fig, tmp_path / "trim.png")
+
+
+def test_vibration_bars_are_the_accelerations(tmp_path):
+    # Grouped bars: one group per point, one bar per result, the height |a| in g at the chosen
+    # harmonic (the vector's amplitude, or one body-axis component).
+    modes = [{"name": "m", "frequency_hz": 15.0, "generalized_mass_kg": 500.0,
+              "damping_ratio": 0.03, "hub_shapes": {"main": [0.1, 0.05, 1.0, 0.02, 0.3, 0.01]},
+              "point_shapes": {"pilot": [0.0, 0.1, 0.8], "tail": [0.0, 0.0, -1.0]}}]
+    s = rc.trim(rc.load_case(rc.examples.load("uh60a"), overrides={"operating.speed": 40.0}),
+                progress=False)
+    v = rc.airframe_vibration(s, modes)
+    ax = rc.plots.vibration({"a": v, "b": v}, harmonic=4)
+    heights = [p.get_height() for p in ax.patches]
+    expected = [float(np.linalg.norm(np.abs(v.acceleration_g[p][0]))) for p in ("pilot", "tail")]
+    np.testing.assert_allclose(heights, expected * 2, rtol=1e-12)
+    ax = rc.plots.vibration(v, component="z")
+    np.testing.assert_allclose([p.get_height() for p in ax.patches],
+                               [abs(v.acceleration_g[p][0][2]) for p in ("pilot", "tail")])
+    with pytest.raises(ValueError, match="harmonic"):
+        rc.plots.vibration(v, harmonic=3)
+    with pytest.raises(ValueError, match="component"):
+        rc.plots.vibration(v, component="w")
+    _check_png(ax.figure, tmp_path / "vibration.png")
