@@ -65,6 +65,11 @@ struct FlightCondition {
   // psi = 90 deg): the gyroscopic acceleration 2 Omega r (w_x cos psi + w_y sin psi) up of a
   // blade point and its velocity r (w_x sin psi - w_y cos psi) up.
   double hub_rate_x = 0, hub_rate_y = 0;
+  // The shaft's angular velocity about itself / Omega: a rotor-speed change (the drive train's
+  // degree of freedom, seed Part II section 1.3; a support's yaw in the stability analysis).
+  // The blades then turn at Omega (1 + hub_rate_z): their speed through the air, their
+  // centrifugal forces (1 + 2 hub_rate_z) and Coriolis forces (1 + hub_rate_z) change.
+  double hub_rate_z = 0;
   // Hub acceleration (the linearisation's hub-motion inputs, seed Part II section 3.3; zero in a
   // steady solution): linear acceleration / (Omega^2 R) in shaft axes, and angular acceleration
   // / Omega^2 about the shaft axes. In the blade's frame they are inertial body forces, -a per
@@ -104,6 +109,10 @@ struct FlightCondition {
       ay += v.x_ddot[4];
     }
     return gyroscopic(psi) + ax * std::sin(psi) - ay * std::cos(psi);
+  }
+  // The rotor-speed change / Omega: hub_rate_z and the airframe vibration's yaw rate.
+  double spin_rate(double psi) const {
+    return hub_rate_z + (vibration ? vibration->at(psi).x_dot[5] : 0.0);
   }
   // The shaft's angular acceleration about itself / Omega^2.
   double yaw_acceleration(double psi) const {

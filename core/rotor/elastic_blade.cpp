@@ -230,7 +230,9 @@ SectionVelocity ElasticBladeComponent::velocity(const BladeCondition& cond, int 
   const double mu_x = cond.flight.mu_x + vib.x(), mu_y = cond.flight.mu_y + vib.y();
   const double wind_r = mu_x * c - mu_y * s;
   const double wind_t = mu_x * s + mu_y * c;
-  v.u_T = p.r + wind_t + v_dot;
+  // A rotor-speed change moves the section through the air faster (its centrifugal and Coriolis
+  // changes are not modelled in the elastic blade: docs/theory/stability.md).
+  v.u_T = p.r * (1.0 + cond.flight.spin_rate(psi)) + wind_t + v_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + w_dot + wind_r * (slope + axis(p.r).z_slope) +
           p.r * cond.flight.hub_velocity(psi);

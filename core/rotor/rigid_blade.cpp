@@ -71,7 +71,7 @@ SectionVelocity RigidBladeComponent::velocity(const BladeCondition& cond, int i,
   const double mu_x = cond.flight.mu_x + vib.x(), mu_y = cond.flight.mu_y + vib.y();
   const double wind_r = mu_x * c - mu_y * s;
   const double wind_t = mu_x * s + mu_y * c;
-  v.u_T = p.r + wind_t - (p.r - model_.lag.e) * m.zeta_dot;
+  v.u_T = p.r * (1.0 + cond.flight.spin_rate(psi)) + wind_t - (p.r - model_.lag.e) * m.zeta_dot;
   v.u_R = wind_r;
   v.u_P = v.lambda + (p.r - model_.flap.e) * m.beta_dot + wind_r * m.beta +
           p.r * cond.flight.hub_velocity(psi);
@@ -103,13 +103,18 @@ void RigidBladeComponent::forcing(const BladeCondition& cond, double psi,
   const Eigen::Vector3d a = cond.flight.hub_acceleration(psi);
   const double cb = std::cos(m.beta), sb = std::sin(m.beta);
   const double cz = std::cos(m.zeta), sz = std::sin(m.zeta);
+  // A rotor-speed change s: the centrifugal stiffness (nu^2 less the spring) grows by 2 s, the
+  // Coriolis coupling by s (the stiffness nu^2 q itself is on the left-hand side).
+  const double spin = cond.flight.spin_rate(psi);
   g[0] = flap_moment / model_.flap.inertia + flap_preload_ -
          gyroscopic_arm_ * cond.flight.out_of_plane_acceleration(psi) -
          model_.flap.first_moment / model_.flap.inertia *
-             (-sb * cz * a.x() + sb * sz * a.y() + cb * a.z());
+             (-sb * cz * a.x() + sb * sz * a.y() + cb * a.z()) -
+         2.0 * spin * (model_.flap.nu2 - model_.flap.spring) * q[0];
   if (model_.has_lag) {
     const HingeDof& l = model_.lag;
-    g[1] = lag_moment / l.inertia - 2.0 * m.beta * m.beta_dot - l.damper * m.zeta_dot +
+    g[1] = lag_moment / l.inertia - 2.0 * (1.0 + spin) * m.beta * m.beta_dot -
+           2.0 * spin * (l.nu2 - l.spring) * m.zeta - l.damper * m.zeta_dot +
            l.first_moment / l.inertia * cb * (sz * a.x() + cz * a.y()) +
            cb * (cb + l.e * l.first_moment / l.inertia * cz) * cond.flight.yaw_acceleration(psi);
   }
@@ -151,13 +156,16 @@ RootLoads RigidBladeComponent::root_loads(const BladeCondition& cond, double psi
   // yaw part alpha_z'' k x r in the plane); the hub's linear acceleration moves the hinge.
   const double gyro = cond.flight.out_of_plane_acceleration(psi);
   const double yaw = cond.flight.yaw_acceleration(psi);
-  const Eigen::Vector3d w = a_rel + Eigen::Vector3d(-2.0 * v_rel.y(), 2.0 * v_rel.x(), 0.0) -
-                            Eigen::Vector3d(u.x(), u.y(), 0.0) +
+  // A rotor-speed change s: centrifugal (1 + 2 s), Coriolis (1 + s), to first order.
+  const double spin = cond.flight.spin_rate(psi);
+  const double coriolis = 2.0 * (1.0 + spin), centrifugal = 1.0 + 2.0 * spin;
+  const Eigen::Vector3d w = a_rel + Eigen::Vector3d(-coriolis * v_rel.y(), coriolis * v_rel.x(), 0.0) -
+                            centrifugal * Eigen::Vector3d(u.x(), u.y(), 0.0) +
                             Eigen::Vector3d(-yaw * u.y(), yaw * u.x(), gyro * u.x());
   const double e = model_.flap.e;
   const HingeDof& f = model_.flap;
   const Eigen::Vector3d er(1.0, 0.0, 0.0);
-  const Eigen::Vector3d a0 = Eigen::Vector3d(-e, yaw * e, gyro * e) +
+  const Eigen::Vector3d a0 = Eigen::Vector3d(-centrifugal * e, yaw * e, gyro * e) +
                              cond.flight.hub_acceleration(psi);  // the hinge's acceleration
   Eigen::Vector3d force = -(f.first_moment * w + f.mass * a0);
   Eigen::Vector3d moment = -(e * f.first_moment * er.cross(w) + f.inertia * u.cross(w) +

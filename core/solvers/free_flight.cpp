@@ -233,7 +233,8 @@ class AircraftModel {
         op.controls.theta1s = s.controls[3 * i + 2];
         op.shaft_angle = std::atan2(-g_shaft.x(), -g_shaft.z());
         op.hub = HubCondition{air.x() / OR, -m * air.y() / OR, -air.z() / OR,
-                                       m * rate.x() / ar.omega, rate.y() / ar.omega};
+                              m * rate.x() / ar.omega, rate.y() / ar.omega,
+                              m * rate.z() / ar.omega};
         op.vibration = hub_motion_[i];
         if (i < external_.size()) op.external_inflow = external_[i];
         ops[i] = op;

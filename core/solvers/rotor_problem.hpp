@@ -24,6 +24,7 @@ namespace rotorcraft::solvers {
 struct HubCondition {
   double mu_x = 0, mu_y = 0, mu_z = 0;
   double rate_x = 0, rate_y = 0;
+  double rate_z = 0;  // about the shaft: the rotor turns at Omega (1 + rate_z) in space
 };
 
 struct OperatingPoint {

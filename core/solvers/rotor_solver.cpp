@@ -37,6 +37,7 @@ rotor::FlightCondition RotorSolver::flight_at(const OperatingPoint& op) const {
     f.mu_z = op.hub->mu_z;
     f.hub_rate_x = op.hub->rate_x;
     f.hub_rate_y = op.hub->rate_y;
+    f.hub_rate_z = op.hub->rate_z;
     return f;
   }
   const double mu = problem_.mu, lc = problem_.climb;

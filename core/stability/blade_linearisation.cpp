@@ -50,10 +50,11 @@ rotor::BladeCondition perturbed_condition(const rotor::BladeCondition& trim,
   c.flight.mu_y = -Wp.y();
   c.flight.mu_z = -Wp.z();
   c.inflow.mu_z = -Wp.z();
-  // The shaft's angular velocity: its gyroscopic force and the blade velocity it adds (the yaw
-  // rate, a rotor-speed change, is not modelled: see docs/theory/stability.md).
+  // The shaft's angular velocity: its gyroscopic force and the blade velocity it adds; about
+  // the shaft, a rotor-speed change (the blades' speed, centrifugal and Coriolis forces).
   c.flight.hub_rate_x += a_dot[3];
   c.flight.hub_rate_y += a_dot[4];
+  c.flight.hub_rate_z += a_dot[5];
   c.flight.hub_accel_x += a_ddot[0];
   c.flight.hub_accel_y += a_ddot[1];
   c.flight.hub_accel_z += a_ddot[2];
@@ -107,8 +108,7 @@ void evaluate(const rotor::BladeComponent& blade, const rotor::BladeCondition& t
 
 // How an input's column is obtained.
 enum class Difference {
-  none,       // no effect: the hub's translation (the air does not see where the hub is) and
-              // the yaw rate (a rotor-speed change, not modelled)
+  none,       // no effect: the hub's translation (the air does not see where the hub is)
   one_sided,  // exactly linear, no aerodynamics: q'' and the hub accelerations (body forces);
               // one evaluation, the sections of the trim point reused
   central     // everything the aerodynamics sees
@@ -118,7 +118,6 @@ Difference difference_of(int k, int n) {
   const int hub = BladeLinearisation::offset(Input::hub, n);
   const int hub_dot = BladeLinearisation::offset(Input::hub_dot, n);
   if (k >= hub && k < hub + 3) return Difference::none;
-  if (k == hub_dot + 5) return Difference::none;
   const int qdd = BladeLinearisation::offset(Input::q_ddot, n);
   const int hub_ddot = BladeLinearisation::offset(Input::hub_ddot, n);
   if ((k >= qdd && k < qdd + n) || (k >= hub_ddot && k < hub_ddot + hub_components))
