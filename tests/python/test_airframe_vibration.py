@@ -11,7 +11,7 @@ Asserted:
 - only the harmonics the hub transmits (multiples of the blade number) appear;
 - two modes superpose;
 - bad modal data names the key.
-Not covered: the hub motion fed back into the rotors (cross-coupling), still to come.
+The hub motion fed back into the rotors (cross-coupling) is test_airframe_vibration_coupling.py.
 """
 
 from __future__ import annotations
