@@ -10,6 +10,7 @@
 
 #include "core/aero/environment_options.hpp"
 #include "core/aircraft/aircraft_options.hpp"
+#include "core/aircraft/drive_train_options.hpp"
 #include "core/common/options.hpp"
 #include "core/common/radial_table.hpp"
 #include "core/inflow/inflow_options.hpp"
@@ -74,6 +75,7 @@ struct Case {
   aircraft::AirframeOptions airframe;
   stability::StabilityOptions stability;
   stability::SupportOptions support;
+  aircraft::DriveTrainOptions drive_train;
 };
 
 template <class V>
@@ -108,6 +110,9 @@ void visit_fields(Case& c, V& v) {
   v.section("support", c.support,
             {.doc = "the rotor's flexible support: degrees of freedom, masses, springs, dampers",
              .note = "none given: the hub is fixed"});
+  v.section("drive_train", c.drive_train,
+            {.doc = "drive train, engine and rotor-speed governor (seed Part II section 1.3)",
+             .note = "docs/theory/drive-train.md; `enabled`: its states in the stability analysis"});
 }
 
 // Throws InputError (key path, value, what is allowed) for the first invalid value.

@@ -5,6 +5,7 @@
 
 #include "base/error.hpp"
 #include "core/io/case_models.hpp"
+#include "core/stability/drive_system.hpp"
 #include "core/solvers/harmonic_balance.hpp"
 #include "core/solvers/trim.hpp"
 
@@ -87,6 +88,13 @@ CaseStability stability_problem(const Case& c, const Monitor& monitor) {
   const rotor::RotorModel& model = *rp.rotor;
   p.omega = model.omega;
   p.support = stability::support_model(c.support, model.density, model.radius, model.omega);
+  if (c.drive_train.enabled) {
+    const double rE = is_set(c.drive_train.engine_gear_ratio) ? c.drive_train.engine_gear_ratio
+                      : is_set(c.aircraft.engine_gear_ratio) ? c.aircraft.engine_gear_ratio
+                                                             : 1.0;
+    stability::add_drive_train(p.support, c.drive_train, rE, model.density, model.radius,
+                               model.omega);
+  }
   const int N = model.blades;
 
   stability::StabilityBlade nominal;

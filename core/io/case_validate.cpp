@@ -400,6 +400,29 @@ void validate_support(const stability::SupportOptions& s) {
   }
 }
 
+// The drive train's keys across each other and the support (docs/theory/drive-train.md).
+void validate_drive_train(const Case& c) {
+  const aircraft::DriveTrainOptions& d = c.drive_train;
+  if (is_set(d.engine_shaft_stiffness) && !(d.engine_inertia > 0))
+    fail("drive_train.engine_inertia", text(d.engine_inertia),
+         "> 0 with an elastic engine shaft (drive_train.engine_shaft_stiffness): the shaft's "
+         "spring has nothing to turn");
+  if (d.governor.input == aircraft::GovernorInput::throttle && d.throttle_torque == 0.0)
+    fail("drive_train.throttle_torque", text(d.throttle_torque),
+         "a non-zero torque per unit throttle for a throttle governor (governor.input: "
+         "throttle)");
+  if (!d.enabled) return;
+  for (std::size_t i = 0; i < c.support.degrees_of_freedom.size(); ++i)
+    if (c.support.degrees_of_freedom[i] == stability::SupportDof::yaw)
+      fail("drive_train.enabled", "true",
+           "false with support.degrees_of_freedom yaw: the support's yaw is the rotor-speed "
+           "degree of freedom of the drive train (give one or the other)");
+  if (c.rotors.size() > 1)
+    fail("drive_train.enabled", "true",
+         "a one-rotor case: the drive train's states enter the stability analysis of one rotor (" +
+             std::to_string(c.rotors.size()) + " rotors given)");
+}
+
 }  // namespace
 
 std::vector<CaseRotor> case_rotors(const Case& c) {
@@ -469,6 +492,8 @@ void validate(const Case& c) {
   validate_stability(c.stability);
   options::validate_fields(c.support, "support.");
   validate_support(c.support);
+  options::validate_fields(c.drive_train, "drive_train.");
+  validate_drive_train(c);
 }
 
 }  // namespace rotorcraft::io

@@ -16,6 +16,7 @@ int BladeLinearisation::offset(Input in, int n) {
     case Input::hub_dot: return 3 * n + hub_components;
     case Input::hub_ddot: return 3 * n + 2 * hub_components;
     case Input::inflow: return 3 * n + 3 * hub_components;
+    case Input::collective: return 3 * n + 3 * hub_components + inflow_components;
   }
   return 0;
 }
@@ -29,6 +30,7 @@ int BladeLinearisation::width(Input in, int n) {
     case Input::hub_dot:
     case Input::hub_ddot: return hub_components;
     case Input::inflow: return inflow_components;
+    case Input::collective: return 1;
   }
   return 0;
 }
@@ -85,8 +87,9 @@ void evaluate(const rotor::BladeComponent& blade, const rotor::BladeCondition& t
   auto seg = [&](Input in) {
     return u.segment(BladeLinearisation::offset(in, n), BladeLinearisation::width(in, n));
   };
-  const rotor::BladeCondition c = perturbed_condition(trim, seg(Input::hub), seg(Input::hub_dot),
-                                                      seg(Input::hub_ddot), seg(Input::inflow));
+  rotor::BladeCondition c = perturbed_condition(trim, seg(Input::hub), seg(Input::hub_dot),
+                                                seg(Input::hub_ddot), seg(Input::inflow));
+  c.controls.theta0 += seg(Input::collective)[0];
   w.q = seg(Input::q);
   w.q_dot = seg(Input::q_dot);
   w.q_ddot = seg(Input::q_ddot);
@@ -116,7 +119,6 @@ enum class Difference {
 
 Difference difference_of(int k, int n) {
   const int hub = BladeLinearisation::offset(Input::hub, n);
-  const int hub_dot = BladeLinearisation::offset(Input::hub_dot, n);
   if (k >= hub && k < hub + 3) return Difference::none;
   const int qdd = BladeLinearisation::offset(Input::q_ddot, n);
   const int hub_ddot = BladeLinearisation::offset(Input::hub_ddot, n);

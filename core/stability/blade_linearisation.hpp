@@ -32,16 +32,19 @@ namespace rotorcraft::stability {
 constexpr int hub_components = 6;   // x, y, z (/ R), rotation about x, y, z (rad): shaft axes
 constexpr int inflow_components = 3;  // lambda_u, lambda_x (r cos psi), lambda_y (r sin psi)
 
-// The inputs in the order of the Jacobian's columns.
-enum class Input { q, q_dot, q_ddot, hub, hub_dot, hub_ddot, inflow };
+// The inputs in the order of the Jacobian's columns; `collective` is a change of the blade's
+// collective pitch (rad), the input of a governor acting on the collective (drive_system.hpp).
+enum class Input { q, q_dot, q_ddot, hub, hub_dot, hub_ddot, inflow, collective };
 
 struct BladeLinearisation {
   int dofs = 0;
-  // Jacobians, columns (q, q', q'', a, a', a'', z):
+  // Jacobians, columns (q, q', q'', a, a', a'', z, theta_0):
   Eigen::MatrixXd E;  // dofs x inputs: the blade equations M q'' + K q - g
   Eigen::MatrixXd R;  // 6 x inputs: hub force (x, y, z) and moment (x, y, z), shaft axes
   Eigen::MatrixXd A;  // 3 x inputs: aerodynamic thrust (force z) and moments x, y
-  static int input_count(int dofs) { return 3 * dofs + 3 * hub_components + inflow_components; }
+  static int input_count(int dofs) {
+    return 3 * dofs + 3 * hub_components + inflow_components + 1;
+  }
   static int offset(Input in, int dofs);
   static int width(Input in, int dofs);
   // The columns of one input block.

@@ -61,11 +61,16 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
                           const std::vector<BladeTerm>& blades) {
   const RotorCoordinateSet& coords = *model.coordinates;
   const SupportModel& support = *model.support;
+  const GovernorModel& gov = support.governor;
   const bool inflow = model.inflow && model.inflow->model != InflowDynamicsModel::off;
-  const int nR = coords.size(), nS = support.size(), nx = nR + nS, nz = inflow ? 3 : 0;
+  const bool governed = gov.input != aircraft::GovernorInput::none;
+  const bool collective = gov.input == aircraft::GovernorInput::collective;
+  const int nR = coords.size(), nS = support.size(), nx = nR + nS;
+  const int ni = inflow ? 3 : 0, ng = governed ? gov.states() : 0, nz = ni + ng;
   const int n = coords.blade_dofs();
   CoupledEquations e;
   e.set_zero(nx, nz);
+  e.inflow_states = ni;
   const Eigen::MatrixXd& c = support.c;
   // The rotor's aerodynamic coefficients (C_T, -C_My, C_Mx) from one blade's (force z, moment x,
   // moment y): rotor coefficients divide the N blades' sum by pi (rotor_solver.cpp).
@@ -74,6 +79,10 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
   S /= std::numbers::pi;
   Eigen::MatrixXd Pq = Eigen::MatrixXd::Zero(3, nx), Pv = Eigen::MatrixXd::Zero(3, nx);
   Eigen::Matrix3d Pz = Eigen::Matrix3d::Zero();
+  // The generalised forces of a unit governor output dtheta (on the left-hand side, x rows) and
+  // its aerodynamic coefficients (for the inflow).
+  Eigen::VectorXd Gx = Eigen::VectorXd::Zero(nx);
+  Eigen::Vector3d Pc = Eigen::Vector3d::Zero();
   Eigen::MatrixXd T, Td, Tdd;
   for (const BladeTerm& b : blades) {
     const BladeLinearisation& L = *b.linear;
@@ -89,6 +98,7 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
     e.A2.topLeftCorner(nR, nR) += Tt * Mq * T;
     e.A1.topLeftCorner(nR, nR) += Tt * (2.0 * Mq * Td + Cq * T);
     e.A0.topLeftCorner(nR, nR) += Tt * (Mq * Tdd + Cq * Td + Kq * T);
+    if (collective) Gx.head(nR) += Tt * E(Input::collective);
     if (nS) {
       e.A2.topRightCorner(nR, nS) += Tt * E(Input::hub_ddot) * c;
       e.A1.topRightCorner(nR, nS) += Tt * E(Input::hub_dot) * c;
@@ -102,10 +112,11 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
       e.A2.bottomRightCorner(nS, nS) -= Ct * R(Input::hub_ddot) * c;
       e.A1.bottomRightCorner(nS, nS) -= Ct * R(Input::hub_dot) * c;
       e.A0.bottomRightCorner(nS, nS) -= Ct * R(Input::hub) * c;
-      if (nz) e.Az.bottomRows(nS) -= Ct * R(Input::inflow);
+      if (ni) e.Az.bottomLeftCorner(nS, ni) -= Ct * R(Input::inflow);
+      if (collective) Gx.tail(nS) -= Ct * R(Input::collective);
     }
-    if (nz) {
-      e.Az.topRows(nR) += Tt * E(Input::inflow);
+    if (ni) {
+      e.Az.topLeftCorner(nR, ni) += Tt * E(Input::inflow);
       // The aerodynamic coefficients (no dependence on accelerations in quasi-steady strip
       // theory: the q'' and a'' columns of A are not used).
       const Eigen::MatrixXd Aq = A(Input::q), Av = A(Input::q_dot);
@@ -116,12 +127,25 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
         Pv.rightCols(nS) += w * S * A(Input::hub_dot) * c;
       }
       Pz += w * S * A(Input::inflow);
+      if (collective) Pc += w * S * A(Input::collective);
     }
   }
   e.A2.bottomRightCorner(nS, nS) += support.M;
   e.A1.bottomRightCorner(nS, nS) += support.C;
   e.A0.bottomRightCorner(nS, nS) += support.K;
-  if (nz) {
+  if (governed) {
+    // dtheta = out_z z_g + out_x x_S + out_v x_S': the throttle's torque on the support's
+    // degrees of freedom is on the right-hand side (-), the collective's blade terms on the left.
+    if (nS) Gx.tail(nS) -= gov.throttle;
+    e.A0.rightCols(nS) += Gx * gov.out_x;
+    e.A1.rightCols(nS) += Gx * gov.out_v;
+    if (ng) e.Az.rightCols(ng) += Gx * gov.out_z;
+    if (ni) {
+      Pq.rightCols(nS) += Pc * gov.out_x;
+      Pv.rightCols(nS) += Pc * gov.out_v;
+    }
+  }
+  if (ni) {
     const InflowDynamics& d = *model.inflow;
     // C~_T's hub-velocity correction and the ground effect (dynamic_inflow.hpp).
     Eigen::Matrix<double, 3, 6> dmu_a, dmu_adot;
@@ -131,11 +155,18 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
       Pv.row(0).tail(nS) += d.ct_velocity.transpose() * dmu_adot * c;
     }
     // T z' + z = L c + (dl_dz z_hub, 0, 0).
-    e.T = d.T;
-    e.Zx = d.L * Pq;
-    e.Zv = d.L * Pv;
-    e.Zz = d.L * Pz - Eigen::Matrix3d::Identity();
+    e.T.topLeftCorner(3, 3) = d.T;
+    e.Zx.topRows(3) = d.L * Pq;
+    e.Zv.topRows(3) = d.L * Pv;
+    e.Zz.topLeftCorner(3, 3) = d.L * Pz - Eigen::Matrix3d::Identity();
+    if (ng) e.Zz.topRightCorner(3, ng) = d.L * Pc * gov.out_z;
     if (nS) e.Zx.row(0).tail(nS) += d.dl_dz * c.row(2);
+  }
+  if (ng) {
+    e.T.bottomRightCorner(ng, ng) = gov.T;
+    e.Zx.bottomRightCorner(ng, nS) = gov.Zx;
+    e.Zv.bottomRightCorner(ng, nS) = gov.Zv;
+    e.Zz.bottomRightCorner(ng, ng) = gov.Zz;
   }
   return e;
 }
@@ -144,18 +175,32 @@ CoupledEquations quasistatic(const CoupledEquations& in, bool inflow, const std:
                              std::vector<int>& kept) {
   CoupledEquations e = in;
   const int nx = e.dofs();
-  if (inflow && e.states() > 0) {
-    // 0 = W2 x'' ... : z = Zz^-1 (W2 x'' - Zx x - Zv x'), into the second-order rows.
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(e.Zz);
+  if (inflow && e.inflow_states > 0) {
+    // The inflow rows 0 = W2_i x'' - Zx_i x - Zv_i x' - Zz_ii z_i - Zz_ig z_g give
+    // z_i = P (W2_i x'' - Zx_i x - Zv_i x' - Zz_ig z_g), P = Zz_ii^-1, substituted into the
+    // second-order rows (Az_i) and the governor's rows (Zz_gi); the governor's states z_g stay.
+    const int ni = e.inflow_states, ng = e.states() - ni;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(e.Zz.topLeftCorner(ni, ni));
     require(lu.isInvertible(), "stability.quasistatic", "inflow",
             "an invertible inflow gain (the quasistatic inflow has no solution)");
-    const Eigen::MatrixXd G = e.Az * lu.inverse();
-    e.A2 += G * e.W2;
-    e.A1 -= G * e.Zv;
-    e.A0 -= G * e.Zx;
+    const Eigen::MatrixXd P = lu.inverse();
+    const Eigen::MatrixXd W2i = e.W2.topRows(ni), Zxi = e.Zx.topRows(ni), Zvi = e.Zv.topRows(ni);
+    const Eigen::MatrixXd Zig = e.Zz.topRightCorner(ni, ng);
+    const Eigen::MatrixXd G = e.Az.leftCols(ni) * P;
     CoupledEquations r;
-    r.set_zero(nx, 0);
-    r.A2 = e.A2; r.A1 = e.A1; r.A0 = e.A0;
+    r.set_zero(nx, ng);
+    r.A2 = e.A2 + G * W2i;
+    r.A1 = e.A1 - G * Zvi;
+    r.A0 = e.A0 - G * Zxi;
+    if (ng) {
+      const Eigen::MatrixXd H = e.Zz.bottomLeftCorner(ng, ni) * P;
+      r.Az = e.Az.rightCols(ng) - G * Zig;
+      r.T = e.T.bottomRightCorner(ng, ng);
+      r.W2 = e.W2.bottomRows(ng) - H * W2i;
+      r.Zx = e.Zx.bottomRows(ng) - H * Zxi;
+      r.Zv = e.Zv.bottomRows(ng) - H * Zvi;
+      r.Zz = e.Zz.bottomRightCorner(ng, ng) - H * Zig;
+    }
     e = r;
   }
   std::vector<bool> q(static_cast<std::size_t>(nx), false);
@@ -187,6 +232,7 @@ CoupledEquations quasistatic(const CoupledEquations& in, bool inflow, const std:
   const Eigen::MatrixXd A0_10 = sub(e.A0, kept, zero);
   CoupledEquations r;
   r.set_zero(n1, nz);
+  r.inflow_states = e.inflow_states;
   r.A2 = sub(e.A2, kept, kept) + A0_10 * S2;
   r.A1 = sub(e.A1, kept, kept) + A0_10 * S1;
   r.A0 = sub(e.A0, kept, kept) + A0_10 * S0;

@@ -408,15 +408,22 @@ StabilityResult analyse_stability(const StabilityProblem& p, const Monitor& moni
           break;
       }
     } else {
-      const std::string name = "body " + p.support.names[static_cast<std::size_t>(x - nR)];
+      const std::string& name = p.support.labels[static_cast<std::size_t>(x - nR)];
       res.state_names.push_back(name);
       group_of(name, Group::support, 0).rows.push_back(i);
     }
   }
+  // The first-order states: the inflow's, then the drive train governor's.
   const char* inflow_names[3] = {"lambda_u", "lambda_x", "lambda_y"};
+  const int ni = r0.inflow_states;
   for (int k = 0; k < nz; ++k) {
-    res.state_names.push_back(inflow_names[k]);
-    group_of("inflow", Group::inflow, 0).rows.push_back(n1 + k);
+    if (k < ni) {
+      res.state_names.push_back(inflow_names[k]);
+      group_of("inflow", Group::inflow, 0).rows.push_back(n1 + k);
+    } else {
+      res.state_names.push_back(p.support.governor.names[static_cast<std::size_t>(k - ni)]);
+      group_of("governor", Group::support, 0).rows.push_back(n1 + k);
+    }
   }
   const int M = static_cast<int>(modes.size());
   res.modes.resize(n1 + nz, M);

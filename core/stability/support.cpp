@@ -34,6 +34,7 @@ SupportModel support_model(const SupportOptions& o, double rho, double R, double
     s.C(i, i) = C / (rho * omega * L);
     s.dofs.push_back(d);
     s.names.push_back(name);
+    s.labels.push_back("body " + name);
     s.c(static_cast<Eigen::Index>(k), i) = 1.0;
     if (d == SupportDof::roll) s.c(1, i) = -h;
     if (d == SupportDof::pitch) s.c(0, i) = h;
@@ -48,6 +49,7 @@ SupportModel support_model(const SupportOptions& o, double rho, double R, double
               (*values)[k], "not given: " + std::string(names[k]) +
                                 " is not in support.degrees_of_freedom");
   }
+  s.governor.throttle.setZero(n);
   return s;
 }
 

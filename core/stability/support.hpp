@@ -13,16 +13,37 @@
 
 #include <Eigen/Core>
 
+#include "core/aircraft/drive_train.hpp"
 #include "core/stability/stability_options.hpp"
 
 namespace rotorcraft::stability {
 
+// First-order states of the fixed system beside the inflow's: the drive train's governor
+// (drive_system.hpp), nondimensional like the support,
+//     T z_g' = Zx x_S + Zv x_S' + Zz z_g,
+// and its output, a throttle or collective change dtheta = out_z z_g + out_x x_S + out_v x_S'
+// (an algebraic governor has no states, only out_x and out_v). A throttle drives the support's
+// degrees of freedom with the generalised force `throttle` dtheta; a collective the blades.
+struct GovernorModel {
+  aircraft::GovernorInput input = aircraft::GovernorInput::none;
+  Eigen::MatrixXd T, Zx, Zv, Zz;         // ng x ng, ng x n_S, ng x n_S, ng x ng
+  Eigen::RowVectorXd out_z, out_x, out_v;  // 1 x ng, 1 x n_S, 1 x n_S
+  Eigen::VectorXd throttle;              // n_S
+  std::vector<std::string> names;        // "governor", "governor rate"
+  int states() const { return static_cast<int>(T.rows()); }
+};
+
+// Degrees of freedom x_S of the fixed system: the support's (`dofs`), then any the drive train
+// adds (drive_system.hpp: the rotor azimuth, the engine shaft's twist), with their state names
+// ("body x", ..., "rotor azimuth").
 struct SupportModel {
   std::vector<SupportDof> dofs;
-  std::vector<std::string> names;  // "x", ..., "yaw"
+  std::vector<std::string> names;  // "x", ..., "yaw" (the support's own)
+  std::vector<std::string> labels;  // every degree of freedom's state name
   Eigen::MatrixXd M, C, K;         // n_S x n_S
   Eigen::MatrixXd c;               // 6 x n_S
-  int size() const { return static_cast<int>(dofs.size()); }
+  GovernorModel governor;
+  int size() const { return static_cast<int>(M.rows()); }
 };
 
 // The support of `options` for a rotor of radius R (m) and speed Omega (rad/s) in air of

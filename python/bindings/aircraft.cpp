@@ -116,10 +116,7 @@ void bind_aircraft(py::module_& m) {
       "and level attitude). progress: None or a callable(stage, iteration, residual).");
 
   // Drive train (core/aircraft/drive_train.hpp): the linear model as a state space.
-  py::enum_<GovernorInput>(m, "GovernorInput")
-      .value("none", GovernorInput::none)
-      .value("throttle", GovernorInput::throttle)
-      .value("collective", GovernorInput::collective);
+  // (GovernorInput is bound with the case enums, python/bindings/io.cpp.)
   py::class_<Governor>(m, "Governor")
       .def(py::init<>())
       .def_readwrite("input", &Governor::input)

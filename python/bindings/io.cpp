@@ -50,6 +50,7 @@ void bind_io(py::module_& m) {
   bind_enum<InboardSheet>(m);
   bind_enum<TrimType>(m);
   bind_enum<aircraft::Mixing>(m);
+  bind_enum<aircraft::GovernorInput>(m);
   bind_enum<rotor::VibrationFeedback>(m);
   bind_enum<TrimTarget>(m);
   bind_enum<TrimVariable>(m);
@@ -115,6 +116,10 @@ void bind_io(py::module_& m) {
       m, "SupportOptions",
       "The rotor's flexible support (case 'support'); the per-dof masses, springs and dampers "
       "are the attributes mass_x ... damping_yaw.");
+  bind_options<aircraft::GovernorOptions>(
+      m, "GovernorOptions", "Rotor-speed governor (case 'drive_train.governor').");
+  bind_options<aircraft::DriveTrainOptions>(m, "DriveTrainOptions",
+                                            "Drive train (case 'drive_train').");
   bind_options<Case>(m, "Case", "A case as the user gave it (SI units, angles in degrees).");
 
   m.def("validate", &validate, py::arg("case"),
