@@ -130,7 +130,8 @@ Difference difference_of(int k, int n) {
 }  // namespace
 
 BladeLinearisation linearise_blade(const rotor::BladeComponent& blade, const BladeTrim& trim,
-                                   double psi, double increment, LinearisationWorkspace& w) {
+                                   double psi, double increment, LinearisationWorkspace& w,
+                                   bool with_collective) {
   require(increment > 0 && increment < 1, "stability.increment", increment,
           "a finite-difference increment between 0 and 1 (analysis units)");
   const int n = blade.dof_count();
@@ -157,7 +158,9 @@ BladeLinearisation linearise_blade(const rotor::BladeComponent& blade, const Bla
   L.A.setZero(3, inputs);
   const int qdd_first = BladeLinearisation::offset(Input::q_ddot, n);
   const double h = increment;
+  const int collective = BladeLinearisation::offset(Input::collective, n);
   for (int k = 0; k < inputs; ++k) {
+    if (k == collective && !with_collective) continue;
     const Difference how = difference_of(k, n);
     if (how == Difference::none) continue;
     const bool loads_only = k >= qdd_first && k < qdd_first + n;

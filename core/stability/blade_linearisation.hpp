@@ -78,8 +78,10 @@ struct LinearisationWorkspace {
 };
 
 // The blade's perturbation equations at azimuth psi about `trim`, central differences of size
-// `increment` (analysis units).
+// `increment` (analysis units). The collective column only `with_collective` (zero otherwise:
+// only a collective governor uses it, and it costs two blade evaluations).
 BladeLinearisation linearise_blade(const rotor::BladeComponent& blade, const BladeTrim& trim,
-                                   double psi, double increment, LinearisationWorkspace& w);
+                                   double psi, double increment, LinearisationWorkspace& w,
+                                   bool with_collective = false);
 
 }  // namespace rotorcraft::stability

@@ -107,7 +107,8 @@ class Analysis {
       const StabilityBlade& b = p_.blades[static_cast<std::size_t>(m)];
       LinearisationWorkspace w(comp, b.model->points.size());
       L[static_cast<std::size_t>(m)] =
-          linearise_blade(comp, b.trim, psi + two_pi * m / N, p_.options.increment, w);
+          linearise_blade(comp, b.trim, psi + two_pi * m / N, p_.options.increment, w,
+                          p_.support.governor.input == aircraft::GovernorInput::collective);
       terms.push_back({m, &L[static_cast<std::size_t>(m)], 1.0});
     }
     return assemble(coupling_, psi, terms);

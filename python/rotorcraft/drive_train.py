@@ -100,15 +100,33 @@ def _rotor_inertia(solution: Any, name: str) -> float:
     return rotor["blades"] * rho * a * chord * R**4 / blade["lock_number"]
 
 
-def drive_train(solution: Any = None, *, engine_inertia: float, engine_gear_ratio: float,
-                engine_damping: float = 0.0, throttle_torque: float = 0.0,
+def _case_drive_train(solution: Any) -> dict[str, Any]:
+    """The case's ``drive_train`` keys (with ``aircraft.engine_gear_ratio`` as the gear ratio's
+    fallback), or {} without a solution."""
+    case = getattr(solution, "case", None)
+    data = getattr(case, "data", None) or {}
+    keys = dict(data.get("drive_train") or {})
+    ratio = (data.get("aircraft") or {}).get("engine_gear_ratio")
+    if "engine_gear_ratio" not in keys and ratio is not None:
+        keys["engine_gear_ratio"] = ratio
+    return keys
+
+
+def drive_train(solution: Any = None, *, engine_inertia: float | None = None,
+                engine_gear_ratio: float | None = None,
+                engine_damping: float | None = None, throttle_torque: float | None = None,
                 rotor_inertia: Iterable[float] | None = None,
                 speed_ratio: float | None = None, interconnect_stiffness: float = 0.0,
-                engine_shaft_stiffness: float = 0.0,
+                engine_shaft_stiffness: float | None = None,
                 rotor_torque_speed_derivative: Iterable[float] | None = None,
                 rotor_torque_collective_derivative: Iterable[float] = (),
                 governor: Mapping[str, Any] | None = None) -> DriveTrainModel:
     """The drive train's linear model (one or two rotors; the engine geared to the first).
+
+    The engine's and the governor's arguments not given come from the solution's case section
+    ``drive_train`` (the keys of the same names; ``engine_gear_ratio`` also from
+    ``aircraft.engine_gear_ratio``); ``engine_inertia`` and ``engine_gear_ratio`` must be
+    given one way or the other.
 
     Args:
         solution: a trimmed ``AircraftSolution`` (or None). From it, unless given: the rotors'
@@ -134,6 +152,23 @@ def drive_train(solution: Any = None, *, engine_inertia: float, engine_gear_rati
         ValueError naming the argument for a bad value (non-physical ones from the C++
         model name its parameter).
     """
+    keys = _case_drive_train(solution)
+    if engine_inertia is None:
+        engine_inertia = keys.get("engine_inertia")
+    if engine_gear_ratio is None:
+        engine_gear_ratio = keys.get("engine_gear_ratio")
+    for arg, value in (("engine_inertia", engine_inertia),
+                       ("engine_gear_ratio", engine_gear_ratio)):
+        if value is None:
+            raise ValueError(f"{arg}: not given, and the case has no drive_train.{arg}")
+    if engine_damping is None:
+        engine_damping = keys.get("engine_damping", 0.0)
+    if throttle_torque is None:
+        throttle_torque = keys.get("throttle_torque", 0.0)
+    if engine_shaft_stiffness is None:
+        engine_shaft_stiffness = keys.get("engine_shaft_stiffness", 0.0)
+    if governor is None:
+        governor = keys.get("governor")
     names = list(getattr(solution, "rotor_names", []) or [])
     summary = solution.summary() if solution is not None else {}
     if rotor_inertia is None:
