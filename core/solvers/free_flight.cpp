@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "core/solvers/airframe_vibration.hpp"
 #include "core/solvers/rotor_solver.hpp"
 
@@ -169,14 +171,18 @@ class AircraftModel {
     Eigen::VectorXd vp = Eigen::VectorXd::Zero(5);
     vp.head(pilot_controls) = s.pilot_controls;
     s.controls = p_.mixing * vp + p_.controls_centred;
+    const MotionPerturbation& d = perturbation_;
+    if (d.controls.size() == s.controls.size()) s.controls += d.controls;
     const Eigen::Matrix3d C = body_from_earth(s.pitch, s.roll);
     const FlightState& f = s.flight;
     const double cg = std::cos(f.flight_path_angle), sg = std::sin(f.flight_path_angle);
     const Eigen::Vector3d v_earth(cg * std::cos(f.sideslip), cg * std::sin(f.sideslip), -sg);
-    s.velocity = C * (f.speed * v_earth);
+    s.velocity = C * (f.speed * v_earth) + d.velocity;
     const Eigen::Vector3d k_earth = C.col(2);  // the earth's down axis in body axes
-    s.angular_velocity = f.turn_rate * k_earth;
-    const Eigen::Vector3d& V = s.velocity;
+    s.angular_velocity = f.turn_rate * k_earth + d.angular_velocity;
+    // The aircraft's velocity over the ground (the inertial terms) and relative to the air (the
+    // aerodynamics): they differ by a gust, the air's own velocity.
+    const Eigen::Vector3d V = s.velocity - d.gust;
     const Eigen::Vector3d& w = s.angular_velocity;
 
     // Rotors: the air's velocity at each hub in its analysis frame, solved at its controls.
@@ -394,7 +400,7 @@ class AircraftModel {
     for (const auto& c : s.components) total += c.loads;
     s.weight = p_.weight();
     s.gravity_force = s.weight * k_earth;
-    s.inertial_force = -p_.mass * w.cross(V);
+    s.inertial_force = -p_.mass * w.cross(s.velocity);
     s.inertial_moment = -w.cross(p_.inertia * w);
     s.residual_force = total.force + s.gravity_force + s.inertial_force;
     s.residual_moment = total.moment + s.inertial_moment;
@@ -519,6 +525,8 @@ class AircraftModel {
   void set_states(const std::vector<RotorSolver::State>& st) {
     for (std::size_t i = 0; i < solvers_.size(); ++i) solvers_[i]->set_state(st[i]);
   }
+  // The perturbation applied by every later evaluation (flight-dynamics derivatives).
+  void set_perturbation(const MotionPerturbation& d) { perturbation_ = d; }
   void hold_wake_geometry(bool hold) {
     for (auto& s : solvers_) s->hold_wake_geometry(hold);
     holding_wake_ = hold;
@@ -543,6 +551,7 @@ class AircraftModel {
   std::vector<double> last_induced_;  // the rotors' induced velocities of the last evaluation
   bool holding_wake_ = false;
   std::vector<std::optional<std::array<WakeVelocity, 3>>> held_wake_velocity_;
+  MotionPerturbation perturbation_;
 };
 
 class FreeFlightSystem final : public TrimSystem {
@@ -689,6 +698,58 @@ AircraftSolution solve_aircraft(const AircraftProblem& p, bool trimmed, const Mo
     D = t.jacobian;
   }
   return {};  // not reached
+}
+
+std::vector<PerturbedLoads> perturbed_loads(const AircraftProblem& p, const Eigen::VectorXd& x,
+                                            const std::vector<MotionPerturbation>& perturbations,
+                                            const Monitor& monitor) {
+  require(x.size() == pilot_controls + 2 || x.size() == pilot_controls + 3, "trim variables",
+          static_cast<double>(x.size()), "the pilot controls, pitch and roll [, flight path]");
+  const std::size_t n = perturbations.size();
+  std::vector<PerturbedLoads> out(n);
+  auto loads_of = [&p](const AircraftSolution& s, const SolveInfo& info) {
+    PerturbedLoads l;
+    l.info = info;
+    for (const auto& rl : s.rotor_loads) {
+      l.rotors.push_back(rl.loads);
+      l.total += rl.loads;
+    }
+    for (const auto& c : s.components) {
+      l.components.push_back(c);
+      l.total += c.loads;
+    }
+    l.power = s.power;
+    (void)p;
+    return l;
+  };
+  // The unperturbed evaluation: every perturbation's warm start (rotor states and, with vortex
+  // wakes, the geometry held from here, as the trim's Jacobian increments hold it).
+  AircraftModel base(p, {});
+  const auto e0 = base.evaluate(x, monitor);
+  if (e0.info.status != SolverStatus::converged) {
+    for (auto& l : out) l.info = e0.info;
+    return out;
+  }
+  const auto start = base.states();
+  parallel_for(n, 1, [&](std::size_t b, std::size_t end) {
+    AircraftModel model(p, {});
+    model.set_states(start);
+    model.evaluate(x, monitor);  // this model's own caches (interference, wake velocities)
+    model.hold_wake_geometry(true);
+    const auto warm = model.states();
+    for (std::size_t k = b; k < end; ++k) {
+      if (monitor.stop_requested()) {
+        out[k].info.status = SolverStatus::interrupted;
+        out[k].info.message = "interrupted";
+        continue;
+      }
+      model.set_states(warm);
+      model.set_perturbation(perturbations[k]);
+      const auto e = model.evaluate(x, monitor);
+      out[k] = loads_of(e.parts, e.info);
+    }
+  });
+  return out;
 }
 
 }  // namespace rotorcraft::solvers

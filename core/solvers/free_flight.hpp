@@ -157,6 +157,40 @@ struct AircraftSolution {
   std::string message;
 };
 
+// A perturbation of the aircraft's motion and inputs about a trim (seed Part II section 2.3: the
+// stability and control derivatives by finite perturbations): increments of the aircraft's
+// velocity (m/s) and angular velocity (rad/s) in body axes, a uniform gust (the air's velocity,
+// body axes, m/s: the aircraft's velocity relative to the air is V - gust), and increments of
+// the individual controls v (rad: (theta_0, theta_1c, theta_1s) per rotor, then flaperon,
+// elevator, aileron, rudder, throttle; empty: none).
+struct MotionPerturbation {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gust = Eigen::Vector3d::Zero();
+  Eigen::VectorXd controls;
+};
+
+// The aerodynamic loads of one perturbed evaluation, body axes about the c.g. (N, N m): the sum
+// of the rotors and the airframe components (no gravity, no inertial terms), each part, and the
+// rotors' power (W).
+struct PerturbedLoads {
+  SolveInfo info;
+  Loads total;
+  std::vector<Loads> rotors;
+  std::vector<ComponentLoads> components;
+  double power = 0;
+};
+
+// The aircraft at the trim variables x (pilot controls, pitch, roll [, flight-path angle]: a
+// converged trim's) with each perturbation: the quasistatic rotors re-solved and their inflow
+// iterated (seed section 2.3), warm-started from the unperturbed evaluation, vortex-wake
+// geometry held at the unperturbed one's. Perturbations run in parallel (one model per worker).
+// A failed unperturbed evaluation gives its status to every result.
+std::vector<PerturbedLoads> perturbed_loads(const AircraftProblem& problem,
+                                            const Eigen::VectorXd& x,
+                                            const std::vector<MotionPerturbation>& perturbations,
+                                            const Monitor& monitor = {});
+
 // Trims the aircraft (trimmed = false: one evaluation at the initial controls and attitudes).
 // With vortex-wake inflow on any rotor the trim runs in stages as the wind-tunnel trim does
 // (uniform, then prescribed, then free), each from the last stage's variables and Jacobian.

@@ -3,6 +3,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "base/error.hpp"
 #include "core/aircraft/drive_train.hpp"
 #include "core/solvers/free_flight.hpp"
 #include "core/io/case_models.hpp"
@@ -114,6 +115,84 @@ void bind_aircraft(py::module_& m) {
       py::arg("case"), py::arg("trim") = true, py::arg("progress") = py::none(),
       "Trim an aircraft case in free flight (trim=False: one evaluation at the initial controls "
       "and level attitude). progress: None or a callable(stage, iteration, residual).");
+
+  // Flight-dynamics derivatives (core/solvers/free_flight.hpp perturbed_loads): the aircraft's
+  // aerodynamic loads at the trim variables with each perturbation, as arrays.
+  m.def(
+      "aircraft_perturbed_loads",
+      [](const io::Case& c, const Eigen::VectorXd& x, const Eigen::MatrixXd& velocity,
+         const Eigen::MatrixXd& angular_velocity, const Eigen::MatrixXd& gust,
+         const Eigen::MatrixXd& controls) {
+        const auto n = velocity.rows();
+        for (const auto* M : {&angular_velocity, &gust})
+          require(M->rows() == n && M->cols() == 3, "perturbations", static_cast<double>(M->rows()),
+                  "n x 3 velocity, angular_velocity and gust arrays of the same n");
+        require(velocity.cols() == 3, "velocity", static_cast<double>(velocity.cols()),
+                "n x 3 (body axes, m/s)");
+        require(controls.rows() == n || controls.size() == 0, "controls",
+                static_cast<double>(controls.rows()), "n rows (or empty)");
+        const solvers::AircraftProblem problem = io::aircraft_problem(c);
+        std::vector<solvers::MotionPerturbation> list(static_cast<std::size_t>(n));
+        for (Eigen::Index k = 0; k < n; ++k) {
+          auto& d = list[static_cast<std::size_t>(k)];
+          d.velocity = velocity.row(k).transpose();
+          d.angular_velocity = angular_velocity.row(k).transpose();
+          d.gust = gust.row(k).transpose();
+          if (controls.size()) d.controls = controls.row(k).transpose();
+        }
+        std::vector<solvers::PerturbedLoads> out;
+        const Monitor monitor = python_monitor(py::none());
+        {
+          py::gil_scoped_release release;
+          out = solvers::perturbed_loads(problem, x, list, monitor);
+        }
+        if (PyErr_Occurred()) throw py::error_already_set();
+        const Eigen::Index R = static_cast<Eigen::Index>(problem.rotors.size());
+        const Eigen::Index C = out.empty() ? 0 : static_cast<Eigen::Index>(out[0].components.size());
+        Eigen::MatrixXd total(n, 6), rotors(n, 6 * R), parts(n, 6 * C);
+        Eigen::VectorXd power(n);
+        std::vector<std::string> status, messages, components;
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const auto& l = out[static_cast<std::size_t>(k)];
+          total.row(k) << l.total.force.transpose(), l.total.moment.transpose();
+          for (Eigen::Index i = 0; i < R; ++i) {
+            // A failed unperturbed evaluation has no parts: NaN (its status says why).
+            Loads L;
+            L.force = L.moment = Eigen::Vector3d::Constant(NAN);
+            if (static_cast<Eigen::Index>(l.rotors.size()) > i) L = l.rotors[static_cast<std::size_t>(i)];
+            rotors.block(k, 6 * i, 1, 3) = L.force.transpose();
+            rotors.block(k, 6 * i + 3, 1, 3) = L.moment.transpose();
+          }
+          for (Eigen::Index j = 0; j < C; ++j) {
+            const bool have = static_cast<Eigen::Index>(l.components.size()) > j;
+            const Loads L = have ? l.components[static_cast<std::size_t>(j)].loads : Loads{};
+            parts.block(k, 6 * j, 1, 3) = L.force.transpose();
+            parts.block(k, 6 * j + 3, 1, 3) = L.moment.transpose();
+          }
+          power[k] = l.power;
+          status.push_back(to_string(l.info.status));
+          messages.push_back(l.info.message);
+        }
+        if (!out.empty())
+          for (const auto& comp : out[0].components) components.push_back(comp.name);
+        py::dict d;
+        d["total"] = total;
+        d["rotors"] = rotors;
+        d["components"] = parts;
+        d["component_names"] = components;
+        d["power"] = power;
+        d["status"] = status;
+        d["messages"] = messages;
+        d["mixing"] = problem.mixing;
+        return d;
+      },
+      py::arg("case"), py::arg("x"), py::arg("velocity"), py::arg("angular_velocity"),
+      py::arg("gust"), py::arg("controls"),
+      "The aircraft's aerodynamic loads (body axes about the c.g., N and N m: force x, y, z, "
+      "moment x, y, z) at trim variables x with each perturbation row (velocity, angular "
+      "velocity, gust: n x 3 each, body axes; controls: n x (3 rotors + 5) rad or empty). "
+      "Returns a dict: total (n x 6), rotors (n x 6 R), components (n x 6 C), "
+      "component_names, power (W), status, messages, mixing (T_C: individual x pilot).");
 
   // Drive train (core/aircraft/drive_train.hpp): the linear model as a state space.
   // (GovernorInput is bound with the case enums, python/bindings/io.cpp.)

@@ -19,6 +19,7 @@ from . import examples, wake
 from .analysis import solve, trim
 from .case import Case, CaseError, load_case
 from .drive_train import DriveTrainModel, drive_train
+from .flight_dynamics import FlightDynamics, TrimFailedError, flight_dynamics
 from .modes import BladeModes, fan_plot, modes
 from .solution import Solution
 from .stability import StabilityResult, stability
@@ -37,13 +38,16 @@ __all__ = [
     "Case",
     "CaseError",
     "DriveTrainModel",
+    "FlightDynamics",
     "Solution",
     "StabilityResult",
+    "TrimFailedError",
     "__version__",
     "airframe_vibration",
     "drive_train",
     "examples",
     "fan_plot",
+    "flight_dynamics",
     "load_case",
     "load_sweep",
     "modes",
