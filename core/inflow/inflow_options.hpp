@@ -20,10 +20,22 @@ constexpr auto enum_names(InflowModelKind) {
 }
 inline const char* to_string(InflowModelKind m) { return options::name_of(m); }
 
+// Near-axial descent with momentum inflow (-2 < mu_z / lambda_h < 0): Johnson's empirical
+// vortex-ring curve, or the momentum equation's own root (which has no physical basis there but
+// is smooth through hover: the ideal flight-dynamics derivatives' assumption).
+enum class VortexRing { empirical, momentum };
+constexpr auto enum_names(VortexRing) {
+  using enum VortexRing;
+  return options::EnumNames<VortexRing, 2>{"VortexRing",
+                                           {{{"empirical", empirical}, {"momentum", momentum}}}};
+}
+inline const char* to_string(VortexRing m) { return options::name_of(m); }
+
 struct InflowOptions {
   InflowModelKind model = InflowModelKind::uniform;
   double kappa_hover = 1.15;
   double kappa_forward = 1.0;
+  VortexRing vortex_ring = VortexRing::empirical;
   double f_x = 1.5;                 // linear inflow (section 2.4), case keys inflow.linear.f_*
   double f_y = 1.0;
   double f_m = 1.0;
@@ -44,6 +56,13 @@ void visit_fields(InflowOptions& o, V& v) {
   v.number("kappa_forward", o.kappa_forward,
            {.min = 0, .min_open = true, .contract = true,
             .doc = "induced power factor in forward flight"});
+  v.choice("vortex_ring", o.vortex_ring,
+           {.doc = "momentum inflow in near-axial descent: the empirical curve or momentum theory",
+            .note = "`empirical`: Johnson's vortex-ring curve for -2 < mu_z / lambda_h < 0 "
+                    "(its slope at hover, 1.125 lambda_h, is not momentum theory's 0.5: the "
+                    "induced velocity has a kink at hover, and a hover heave derivative "
+                    "averages the two sides); `momentum`: the momentum root throughout (smooth "
+                    "through hover; the classical hover derivatives assume it)"});
   // The case file groups the linear-inflow factors; the struct keeps them flat (inflow.f_x).
   v.subsection("linear", {.doc = "linear inflow factors (seed Part I section 2.4)"}, [&](V& s) {
     s.number("f_x", o.f_x, {.contract = true, .doc = "linear inflow longitudinal factor"});

@@ -51,7 +51,7 @@ MomentumResult momentum_inflow(double CT, double mu, double mu_z, const Momentum
   MomentumResult r;
   const double lh_ideal = std::sqrt(std::abs(CT) / 2.0);
   double li = momentum_root(CT, mu, mu_z, p);
-  if (lh_ideal > 0) {
+  if (lh_ideal > 0 && p.vortex_ring_curve) {
     // Descent is relative to the thrust direction: reversing C_T and mu_z together is the same
     // flow state upside down, so the region test uses sign(C_T) mu_z.
     const double x = std::copysign(1.0, CT) * mu_z / lh_ideal;

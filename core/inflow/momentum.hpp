@@ -20,6 +20,7 @@ struct MomentumParameters {
   double kappa_hover = 1.15;
   double kappa_forward = 1.0;
   double height_over_R = NAN;  // ground effect when finite
+  bool vortex_ring_curve = true;  // false: the momentum root in near-axial descent too
 };
 
 struct MomentumResult {

@@ -53,6 +53,7 @@ inflow::InflowSettings inflow_settings(const Case& c, const rotor::RotorModel& m
   inflow::InflowSettings s;
   auto& mo = s.momentum;
   mo.momentum.kappa_hover = c.inflow.kappa_hover;
+  mo.momentum.vortex_ring_curve = c.inflow.vortex_ring == inflow::VortexRing::empirical;
   mo.momentum.kappa_forward = c.inflow.kappa_forward;
   mo.momentum.height_over_R = is_set(c.operating.height_over_R) ? c.operating.height_over_R : NAN;
   mo.linear.f_x = c.inflow.f_x;

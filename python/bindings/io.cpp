@@ -44,6 +44,7 @@ void bind_io(py::module_& m) {
   bind_enum<Rotation>(m);
   bind_enum<SectionModel>(m);
   bind_enum<InflowModel>(m);
+  bind_enum<inflow::VortexRing>(m);
   bind_enum<WakeGeometry>(m);
   bind_enum<FreeWakeSolver>(m);
   bind_enum<FarWake>(m);

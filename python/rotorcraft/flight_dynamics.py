@@ -322,6 +322,7 @@ class FlightDynamics:
         A, _, _, _ = self.state_space(partition)
         states = self.states(partition)
         lam, vec = np.linalg.eig(A)
+        names = self._partition_names(partition, lam, vec)
         rows = []
         for k in np.argsort(np.abs(lam)):
             s = lam[k]
@@ -338,13 +339,52 @@ class FlightDynamics:
                    "damping_ratio": -s.real / wn if wn > 0 else float("nan"),
                    "time_to_half_s": math.log(2) / -s.real if s.real < 0 else float("nan"),
                    "time_to_double_s": math.log(2) / s.real if s.real > 0 else float("nan"),
-                   "mode": self._name(states, content, s),
+                   "mode": names[k],
                    "stable": bool(s.real < 0)}
             for st, c in zip(states, vn):
                 row[f"amp_{st}"] = abs(c)
                 row[f"phase_deg_{st}"] = math.degrees(np.angle(c))
             rows.append(row)
         return pd.DataFrame(rows)
+
+    def _partition_names(self, partition: str, lam: np.ndarray, vec: np.ndarray) -> list[str]:
+        """Mode names: in the longitudinal and lateral partitions from the content and the
+        frequency order (two longitudinal oscillations: the slower the phugoid); in the coupled
+        model each mode takes the name of the nearest partition eigenvalue (within 25 % of its
+        magnitude), else its content's."""
+        states = self.states(partition)
+        own = [self._name(states, self._content(states, vec[:, k], lam[k]), lam[k])
+               for k in range(len(lam))]
+        if partition == "longitudinal" and not self.speed < 0.05 * self.tip_speed:
+            osc = [k for k in range(len(lam)) if lam[k].imag > 1e-9 * max(1.0, abs(lam[k]))]
+            if len(osc) >= 2:
+                slow = min(osc, key=lambda k: abs(lam[k]))
+                for k in range(len(lam)):
+                    if abs(lam[k].imag) > 1e-9 * max(1.0, abs(lam[k])):
+                        fast = abs(lam[k]) > abs(lam[slow]) * (1 + 1e-9)
+                        own[k] = "short period" if fast else "phugoid"
+        if partition != "coupled":
+            return own
+        ref: list[tuple[complex, str]] = []
+        for part in ("longitudinal", "lateral"):
+            A, _, _, _ = self.state_space(part)
+            lp, vp = np.linalg.eig(A)
+            ref += list(zip(lp, self._partition_names(part, lp, vp)))
+        # One to one, nearest pairs first (the partitions have as many modes as the coupled
+        # model; complex pairs by their Im >= 0 member, the conjugate follows).
+        out = list(own)
+        pairs = sorted(((abs(r[0] - lam[k]), k, j) for k in range(len(lam))
+                        for j, r in enumerate(ref)), key=lambda t: t[0])
+        used_k: set[int] = set()
+        used_j: set[int] = set()
+        for _, k, j in pairs:
+            if k in used_k or j in used_j:
+                continue
+            used_k.add(k)
+            used_j.add(j)
+            if abs(lam[k]) > 1e-9:
+                out[k] = ref[j][1]
+        return out
 
     def _content(self, states: Sequence[str], v: np.ndarray, s: complex) -> np.ndarray:
         """Each state's share of the mode in angle-like units: velocities over the reference
@@ -362,40 +402,35 @@ class FlightDynamics:
         return out
 
     def _name(self, states: Sequence[str], content: np.ndarray, s: complex) -> str:
+        """The mode's name from its content by axis (heave w; pitch u, q, theta; roll v, p,
+        phi; yaw r, psi) and its kind (docs/theory/flight-dynamics.md, "mode names")."""
         share = dict(zip(states, content))
-        long = sum(share.get(k, 0.0) ** 2 for k in LONGITUDINAL)
-        lat = sum(share.get(k, 0.0) ** 2 for k in LATERAL)
+        group = {"heave": ("w",), "pitch": ("u", "q", "theta"), "roll": ("v", "p", "phi"),
+                 "yaw": ("r", "psi")}
+        energy = {g: sum(share.get(k, 0.0) ** 2 for k in ks) for g, ks in group.items()}
+        long = energy["heave"] + energy["pitch"]
+        lat = energy["roll"] + energy["yaw"]
         hover = self.speed < 0.05 * self.tip_speed
-        oscillatory = abs(s.imag) > 1e-9 * max(1.0, abs(s))
         top = max(share, key=share.get)
         if abs(s) < 1e-9:
             return "heading" if top == "psi" else f"neutral ({top})"
-        if oscillatory:
+        if abs(s.imag) > 1e-9 * max(1.0, abs(s)):
             if lat > long:
                 return "hover roll oscillation" if hover else "Dutch roll"
             if hover:
                 return "hover pitch oscillation"
-            u, q = share.get("u", 0.0), share.get("q", 0.0) + share.get("theta", 0.0)
-            w = share.get("w", 0.0)
-            return "phugoid" if u >= max(w, 0.5 * q) or abs(s) < 0.5 else "short period"
-        # Real modes.
-        if top == "w":
+            u = share.get("u", 0.0)
+            longitudinal = max(share.get(k, 0.0) for k in ("u", "w", "q", "theta"))
+            return "phugoid" if u >= longitudinal else "short period"
+        axis = max(energy, key=energy.get)
+        if axis == "heave":
             return "heave subsidence"
-        if top in ("r", "psi"):
-            return "yaw subsidence" if hover or share.get("phi", 0.0) < 0.3 * share[top] \
-                else "spiral"
-        if top in ("p", "phi"):
-            if not hover and abs(s) < 0.2 and share.get("psi", 0.0) + share.get("r", 0.0) > \
-                    0.3 * share[top]:
-                return "spiral"
-            return "roll subsidence"
-        if top in ("q", "theta"):
+        if axis == "pitch":
             return "pitch subsidence"
-        if top == "u":
-            return "speed subsidence"
-        if top == "v":
-            return "sideslip subsidence"
-        return "mode"
+        if not hover and abs(s) < 0.3 and energy["roll"] > 0.05 * lat and \
+                energy["yaw"] > 0.05 * lat:
+            return "spiral"
+        return "roll subsidence" if axis == "roll" else "yaw subsidence"
 
     # --- transfer functions ---------------------------------------------------------------
     def transfer_function(self, output: str, input: str, partition: str = "coupled"

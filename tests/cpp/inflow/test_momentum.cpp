@@ -127,6 +127,27 @@ TEST(MomentumInflow, VortexRingCurveAtHalfDescentRate) {
   }
 }
 
+TEST(MomentumInflow, MomentumThroughDescentIsSmoothAtHover) {
+  // inflow.vortex_ring: momentum: the momentum root in near-axial descent too. Its slope at
+  // hover is momentum theory's d lambda_i / d mu_z = -1/2 on both sides (central differences
+  // of 1e-6 lambda_h agree to 1e-6), where the empirical curve's is -1.125 below hover: the
+  // kink a hover heave derivative would straddle.
+  const double CT = 0.008;
+  const double lh = std::sqrt(CT / 2.0);
+  MomentumParameters p = params(1.0);
+  p.vortex_ring_curve = false;
+  const double d = 1e-6 * lh;
+  auto li = [&](double mu_z) { return momentum_inflow(CT, 0.0, mu_z, p).lambda_i; };
+  EXPECT_NEAR((li(d) - li(0.0)) / d, -0.5, 1e-6);
+  EXPECT_NEAR((li(0.0) - li(-d)) / d, -0.5, 1e-6);
+  EXPECT_FALSE(momentum_inflow(CT, 0.0, -0.5 * lh, p).empirical);
+  // The momentum root at x = -1: 2 lambda_i (lambda_i - lambda_h) = C_T, lambda_i / lambda_h =
+  // (1 + sqrt(5)) / 2.
+  EXPECT_NEAR(li(-lh) / lh, (1.0 + std::sqrt(5.0)) / 2.0, 1e-10);
+  p.vortex_ring_curve = true;
+  EXPECT_NEAR((li(0.0) - li(-d)) / d, -1.125, 1e-5);
+}
+
 TEST(MomentumInflow, VortexRingBlendIsContinuousAtMuEqualLambdaH) {
   // The empirical curve is blended out linearly as mu / lambda_h goes from 0 to 1; beyond that
   // it is pure momentum theory. The induced velocity must be continuous across mu = lambda_h,
