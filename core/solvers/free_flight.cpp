@@ -700,6 +700,47 @@ AircraftSolution solve_aircraft(const AircraftProblem& p, bool trimmed, const Mo
   return {};  // not reached
 }
 
+namespace {
+
+PerturbedLoads loads_of(const AircraftSolution& s, const SolveInfo& info) {
+  PerturbedLoads l;
+  l.info = info;
+  for (const auto& rl : s.rotor_loads) {
+    l.rotors.push_back(rl.loads);
+    l.total += rl.loads;
+  }
+  for (const auto& c : s.components) {
+    l.components.push_back(c);
+    l.total += c.loads;
+  }
+  l.power = s.power;
+  return l;
+}
+
+}  // namespace
+
+struct PerturbationEvaluator::Impl {
+  AircraftProblem problem;  // owned: the model refers to it
+  Eigen::VectorXd x;
+  AircraftModel model;
+  Impl(const AircraftProblem& p, const Eigen::VectorXd& v) : problem(p), x(v), model(problem, {}) {}
+};
+
+PerturbationEvaluator::PerturbationEvaluator(const AircraftProblem& p, const Eigen::VectorXd& x)
+    : impl_(std::make_unique<Impl>(p, x)) {
+  require(x.size() == pilot_controls + 2 || x.size() == pilot_controls + 3, "trim variables",
+          static_cast<double>(x.size()), "the pilot controls, pitch and roll [, flight path]");
+}
+
+PerturbationEvaluator::~PerturbationEvaluator() = default;
+
+PerturbedLoads PerturbationEvaluator::evaluate(const MotionPerturbation& d,
+                                               const Monitor& monitor) {
+  impl_->model.set_perturbation(d);
+  const auto e = impl_->model.evaluate(impl_->x, monitor);
+  return loads_of(e.parts, e.info);
+}
+
 std::vector<PerturbedLoads> perturbed_loads(const AircraftProblem& p, const Eigen::VectorXd& x,
                                             const std::vector<MotionPerturbation>& perturbations,
                                             const Monitor& monitor) {
@@ -707,21 +748,6 @@ std::vector<PerturbedLoads> perturbed_loads(const AircraftProblem& p, const Eige
           static_cast<double>(x.size()), "the pilot controls, pitch and roll [, flight path]");
   const std::size_t n = perturbations.size();
   std::vector<PerturbedLoads> out(n);
-  auto loads_of = [&p](const AircraftSolution& s, const SolveInfo& info) {
-    PerturbedLoads l;
-    l.info = info;
-    for (const auto& rl : s.rotor_loads) {
-      l.rotors.push_back(rl.loads);
-      l.total += rl.loads;
-    }
-    for (const auto& c : s.components) {
-      l.components.push_back(c);
-      l.total += c.loads;
-    }
-    l.power = s.power;
-    (void)p;
-    return l;
-  };
   // The unperturbed evaluation: every perturbation's warm start (rotor states and, with vortex
   // wakes, the geometry held from here, as the trim's Jacobian increments hold it).
   AircraftModel base(p, {});

@@ -191,6 +191,22 @@ std::vector<PerturbedLoads> perturbed_loads(const AircraftProblem& problem,
                                             const std::vector<MotionPerturbation>& perturbations,
                                             const Monitor& monitor = {});
 
+// One aircraft kept warm for a sequence of perturbed evaluations at the trim variables x (the
+// full transient of seed section 2.3: the quasistatic rotors re-solved at every step of a
+// slowly varying motion, each from the last solution). Not thread-safe: one per thread.
+class PerturbationEvaluator {
+ public:
+  PerturbationEvaluator(const AircraftProblem& problem, const Eigen::VectorXd& x);
+  ~PerturbationEvaluator();
+  PerturbationEvaluator(const PerturbationEvaluator&) = delete;
+  PerturbationEvaluator& operator=(const PerturbationEvaluator&) = delete;
+  PerturbedLoads evaluate(const MotionPerturbation& d, const Monitor& monitor = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 // Trims the aircraft (trimmed = false: one evaluation at the initial controls and attitudes).
 // With vortex-wake inflow on any rotor the trim runs in stages as the wind-tunnel trim does
 // (uniform, then prescribed, then free), each from the last stage's variables and Jacobian.

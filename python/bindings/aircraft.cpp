@@ -194,6 +194,38 @@ void bind_aircraft(py::module_& m) {
       "Returns a dict: total (n x 6), rotors (n x 6 R), components (n x 6 C), "
       "component_names, power (W), status, messages, mixing (T_C: individual x pilot).");
 
+  py::class_<solvers::PerturbationEvaluator>(
+      m, "PerturbationEvaluator",
+      "The aircraft at fixed trim variables, kept warm between perturbed evaluations (the full "
+      "transient: the quasistatic rotors re-solved at every step).")
+      .def(py::init([](const io::Case& c, const Eigen::VectorXd& x) {
+             return std::make_unique<solvers::PerturbationEvaluator>(io::aircraft_problem(c), x);
+           }),
+           py::arg("case"), py::arg("x"))
+      .def(
+          "evaluate",
+          [](solvers::PerturbationEvaluator& e, const Eigen::Vector3d& velocity,
+             const Eigen::Vector3d& angular_velocity, const Eigen::Vector3d& gust,
+             const Eigen::VectorXd& controls) {
+            solvers::MotionPerturbation d;
+            d.velocity = velocity;
+            d.angular_velocity = angular_velocity;
+            d.gust = gust;
+            d.controls = controls;
+            solvers::PerturbedLoads l;
+            const Monitor monitor = python_monitor(py::none());
+            {
+              py::gil_scoped_release release;
+              l = e.evaluate(d, monitor);
+            }
+            if (PyErr_Occurred()) throw py::error_already_set();
+            Eigen::VectorXd total(6);
+            total << l.total.force, l.total.moment;
+            return py::make_tuple(total, std::string(to_string(l.info.status)), l.info.message);
+          },
+          py::arg("velocity"), py::arg("angular_velocity"), py::arg("gust"), py::arg("controls"),
+          "(loads (6): force N and moment N m about the c.g., body axes; status; message)");
+
   // Drive train (core/aircraft/drive_train.hpp): the linear model as a state space.
   // (GovernorInput is bound with the case enums, python/bindings/io.cpp.)
   py::class_<Governor>(m, "Governor")

@@ -15,7 +15,7 @@ from __future__ import annotations
 from importlib import metadata as _metadata
 
 from . import _core as _core
-from . import examples, wake
+from . import examples, inputs, wake
 from .analysis import solve, trim
 from .case import Case, CaseError, load_case
 from .drive_train import DriveTrainModel, drive_train
@@ -25,6 +25,7 @@ from .solution import Solution
 from .stability import StabilityResult, stability
 from .sweep import sweep
 from .sweep_results import load_sweep, save_sweep
+from .transient import transient
 from .vibration import AirframeVibration, airframe_vibration
 
 try:
@@ -47,6 +48,7 @@ __all__ = [
     "drive_train",
     "examples",
     "fan_plot",
+    "inputs",
     "flight_dynamics",
     "load_case",
     "load_sweep",
@@ -55,6 +57,7 @@ __all__ = [
     "solve",
     "stability",
     "sweep",
+    "transient",
     "trim",
     "wake",
 ]
