@@ -147,6 +147,49 @@ def _cmd_stability(args: argparse.Namespace) -> int:
     return 0 if result.converged else 1
 
 
+def format_flight_dynamics(fd: Any) -> str:
+    """The report ``rotorcraft flight-dynamics`` prints: the trim, the specific derivatives
+    (forces over the mass, moments through the inverse inertia: 1/s, ...) and the modes."""
+    import numpy as np
+    s = fd.trim.summary()
+    lines = [f"case  {fd.case.name}",
+             f"speed {fd.speed:.2f} m/s, pitch {s['pitch_attitude_deg']:.3f} deg, "
+             f"roll {s['roll_attitude_deg']:.3f} deg",
+             "", "stability derivatives (specific: X/m, Y/m, Z/m; I^-1 (L, M, N)); SI, body axes"]
+    D = fd.derivatives["specific"].sel(part="total")
+    inputs = ["u", "v", "w", "p", "q", "r"] + [n for n in fd.input_list("pilot")]
+    pilot = fd.state_space(inputs="pilot")[1]
+    header = "      " + "".join(f"{n[:12]:>13}" for n in inputs)
+    lines.append(header)
+    states = list(fd.states())
+    for k, out in enumerate(("X", "Y", "Z", "L", "M", "N")):
+        vals = [float(D.sel(output=out, input=n)) for n in inputs[:6]]
+        vals += list(pilot[states.index(("u", "v", "w", "p", "q", "r")[k])])
+        lines.append(f"{out:<6}" + "".join(f"{v:>13.4g}" for v in vals))
+    lines += ["", "(control columns: the state rates per rad of pilot control)", "",
+              "modes (coupled 9-state model)"]
+    e = fd.eigen()
+    lines.append(f"{'mode':<26}{'eigenvalue 1/s':>24}{'freq Hz':>10}{'damping':>10}"
+                 f"{'t_half/t_double s':>20}")
+    for _, row in e.iterrows():
+        ev = row["eigenvalue"]
+        t = row["time_to_half_s"] if np.isfinite(row["time_to_half_s"]) else \
+            -row["time_to_double_s"] if np.isfinite(row["time_to_double_s"]) else float("nan")
+        mark = "" if row["stable"] or abs(ev) < 1e-9 else "  UNSTABLE"
+        lines.append(f"{row['mode']:<26}{ev.real:>12.4f}{ev.imag:>+11.4f}i{row['frequency_hz']:>10.4f}"
+                     f"{row['damping_ratio']:>10.3f}{t:>20.2f}{mark}")
+    lines.append("(t < 0: time to double)")
+    return "\n".join(lines)
+
+
+def _cmd_flight_dynamics(args: argparse.Namespace) -> int:
+    from .flight_dynamics import flight_dynamics
+    case = _load(args.case or "uh60a", _parse_set(args.set or []))
+    fd = flight_dynamics(case)
+    print(format_flight_dynamics(fd))
+    return 0
+
+
 def _cmd_examples(args: argparse.Namespace) -> int:
     width = max(len(n) for n in examples.names())
     for name in examples.names():
@@ -204,6 +247,18 @@ def _parser() -> argparse.ArgumentParser:
                     help="override stability.method")
     st.add_argument("--json", metavar="OUT", help="also write the result as JSON to OUT")
     st.set_defaults(func=_cmd_stability)
+    fdp = sub.add_parser(
+        "flight-dynamics",
+        help="flight dynamics of an aircraft case: derivatives and modes",
+        description="Trim an aircraft case in free flight, take the stability and control "
+        "derivatives by finite perturbations and print them with the rigid-body modes. Exit 2 "
+        "when the case does not trim.",
+    )
+    fdp.add_argument("case", nargs="?", metavar="CASE",
+                     help="aircraft case file or built-in example name (default: uh60a)")
+    fdp.add_argument("--set", action="append", metavar="KEY.PATH=VALUE",
+                     help="override a case value (repeatable), e.g. operating.speed=60")
+    fdp.set_defaults(func=_cmd_flight_dynamics)
     ex = sub.add_parser("examples", help="list the built-in cases")
     ex.set_defaults(func=_cmd_examples)
     return parser

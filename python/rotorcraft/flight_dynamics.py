@@ -580,9 +580,30 @@ def _derivatives(case: Any, x: np.ndarray, inputs: list[str], n_controls: int,
     core_case = case.to_core()
     out = _core.aircraft_perturbed_loads(core_case, x, P.velocity, P.angular_velocity, P.gust,
                                          P.controls)
+    out = {k: (np.array(v) if k in ("total", "rotors", "components") else list(v))
+           for k, v in out.items()}
+    half = P.half_step.copy()
+    # A perturbed rotor solution that does not converge (a vortex wake's circulation iteration
+    # at a large increment) is retried with the pair's step halved, twice at most; the step
+    # used is in `half_step` (the derivative stays a central difference).
+    for _ in range(2):
+        failed = sorted({k // 2 for k, st in enumerate(out["status"]) if st != "converged"})
+        if not failed:
+            break
+        rows = [r for k in failed for r in (2 * k, 2 * k + 1)]
+        retry = _core.aircraft_perturbed_loads(core_case, x, 0.5 * P.velocity[rows],
+                                               0.5 * P.angular_velocity[rows],
+                                               0.5 * P.gust[rows], 0.5 * P.controls[rows])
+        for j, r in enumerate(rows):
+            for key in ("total", "rotors", "components"):
+                out[key][r] = np.asarray(retry[key])[j]
+            out["status"][r], out["messages"][r] = retry["status"][j], retry["messages"][j]
+        half[failed] *= 0.5
     bad = [m for st, m in zip(out["status"], out["messages"]) if st != "converged"]
     if bad:
-        raise TrimFailedError("a perturbed evaluation did not converge: " + bad[0])
+        raise TrimFailedError("a perturbed evaluation did not converge (also at a quarter of "
+                              "the step): " + bad[0])
+    P.half_step = half
     parts = {"total": _central(np.asarray(out["total"]), P.half_step)}
     rotors = np.asarray(out["rotors"])
     names = [r.name for r in (core_case.rotors if len(core_case.rotors) else [core_case.rotor])]

@@ -283,3 +283,12 @@ def test_bad_names_are_named(uh60_cruise):
         uh60_cruise.state_space(inputs=["stick"])
     with pytest.raises(ValueError, match="output"):
         uh60_cruise.transfer_function("alpha", "pedal")
+
+
+def test_cli_prints_derivatives_and_modes(capsys):
+    from rotorcraft.cli import main
+    assert main(["flight-dynamics", "uh60a", "--set", "operating.speed=60"]) == 0
+    out = capsys.readouterr().out
+    assert "stability derivatives" in out and "Dutch roll" in out and "phugoid" in out
+    assert main(["flight-dynamics", "uh60a", "--set", "trim.max_iterations=1"]) == 2
+    assert "residuals by equation" in capsys.readouterr().err
