@@ -33,7 +33,9 @@ __all__ = [
     "AIRLOAD_QUANTITIES",
     "INFLOW_QUANTITIES",
     "airloads_disk",
+    "bode",
     "coleman_diagram",
+    "flight_modes_vs_speed",
     "controls_vs_advance_ratio",
     "fan_plot",
     "figure_of_merit",
@@ -43,6 +45,7 @@ __all__ = [
     "inflow_disk",
     "performance",
     "root_locus",
+    "time_history",
     "vibration",
     "wake_geometry",
 ]
@@ -1005,3 +1008,93 @@ def vibration(results: Any, ax: Any = None, *, harmonic: int | None = None,
     _finish(ax, legend=len(items) > 1, unconverged_shown=False,
             title=title if title is not None else f"airframe vibration, {n}/rev")
     return ax
+
+
+# --- flight dynamics (rotorcraft/flight_dynamics.py, rotorcraft/transient.py) ----------------
+
+
+def flight_modes_vs_speed(models: Sequence[Any], ax: Any = None, *,
+                          partition: str = "coupled", title: str | None = None) -> Any:
+    """Root locus of the rigid-body modes against flight speed: imaginary against real part
+    (1/s) of each mode of each ``FlightDynamics`` in `models` (one per speed), coloured by
+    mode name, each point annotated with its speed at the mode's first appearance; unstable
+    modes lie right of the line.
+
+    Returns: the Axes."""
+    if not models:
+        raise ValueError("models: expected one FlightDynamics per speed (got none)")
+    ax = _new_axes(ax, (6.0, 4.6))
+    colours: dict[str, Any] = {}
+    cycle = _plt().rcParams["axes.prop_cycle"].by_key()["color"]
+    for fd in models:
+        e = fd.eigen(partition)
+        for mode, ev in zip(e["mode"], e["eigenvalue"]):
+            if abs(ev) < 1e-9:
+                continue
+            new = mode not in colours
+            colours.setdefault(mode, cycle[len(colours) % len(cycle)])
+            ax.plot(ev.real, ev.imag, "o", ms=4, color=colours[mode], label=mode if new else None)
+            ax.annotate(f"{fd.speed:.0f}", (ev.real, ev.imag), fontsize=6, alpha=0.6,
+                        xytext=(2, 2), textcoords="offset points")
+    ax.axvline(0.0, color="0.5", lw=0.8)
+    ax.set_xlabel("real part (1/s)")
+    ax.set_ylabel("imaginary part (rad/s)")
+    _finish(ax, True, False, title or "flight modes against speed (m/s)")
+    return ax
+
+
+def bode(fd: Any, output: str, input: str, omega: Any = None, axes: Any = None, *,
+         partition: str = "coupled", bandwidth: bool = True, title: str | None = None) -> Any:
+    """Bode plot of output / input of a ``FlightDynamics`` (magnitude dB and phase deg against
+    omega rad/s); with `bandwidth`, the ADS-33 phase and gain bandwidths of an attitude
+    response marked. Returns the pair of Axes (magnitude, phase)."""
+    f = fd.frequency_response(output, input, omega, partition)
+    if axes is None:
+        _, axes = _plt().subplots(2, 1, figsize=(5.5, 5.2), sharex=True, layout="constrained")
+    am, ap = axes
+    am.semilogx(f["omega"], f["magnitude_db"])
+    ap.semilogx(f["omega"], f["phase_deg"])
+    am.set_ylabel(f"|{output} / {input}| (dB)")
+    ap.set_ylabel("phase (deg)")
+    ap.set_xlabel("frequency (rad/s)")
+    pairs = {("theta", "longitudinal_stick"): "pitch", ("phi", "lateral_stick"): "roll"}
+    if bandwidth and (output, input) in pairs:
+        bw = fd.bandwidth(pairs[(output, input)])
+        for key, style in (("phase_bandwidth_rad_s", "--"), ("gain_bandwidth_rad_s", ":")):
+            if np.isfinite(bw[key]):
+                for a in axes:
+                    a.axvline(bw[key], ls=style, color="0.4", lw=0.8,
+                              label=key.replace("_rad_s", "").replace("_", " ")
+                              if a is am else None)
+        ap.axhline(-135.0, color="0.7", lw=0.6)
+        ap.axhline(-180.0, color="0.7", lw=0.6)
+    _finish(am, bandwidth and (output, input) in pairs, False, title or f"{output} / {input}")
+    _finish(ap, False, False, None)
+    return axes
+
+
+def time_history(results: Any, states: Sequence[str] = ("theta", "q", "phi", "w"),
+                 axes: Any = None, *, labels: Sequence[str] | None = None,
+                 title: str | None = None) -> Any:
+    """Time histories of ``rc.transient`` results (one Dataset or a list, e.g. linear and
+    full), one panel per state. Returns the Axes array."""
+    runs = results if isinstance(results, (list, tuple)) else [results]
+    if not runs:
+        raise ValueError("results: expected rc.transient datasets (got none)")
+    for name in states:
+        if name not in runs[0]:
+            raise ValueError(f"states: got {name!r}; expected names from "
+                             f"{[v for v in runs[0].data_vars]}")
+    if axes is None:
+        _, axes = _plt().subplots(len(states), 1, figsize=(5.5, 1.6 * len(states) + 0.8),
+                                  sharex=True, layout="constrained", squeeze=False)
+        axes = axes[:, 0]
+    for k, ds in enumerate(runs):
+        label = labels[k] if labels else ds.attrs.get("model", f"run {k + 1}")
+        for ax, name in zip(axes, states):
+            ax.plot(ds["time"], ds[name], label=label)
+            ax.set_ylabel(f"{name} ({ds[name].attrs.get('units', '')})")
+    axes[-1].set_xlabel("time (s)")
+    for i, ax in enumerate(axes):
+        _finish(ax, i == 0 and len(runs) > 1, False, title if i == 0 else None)
+    return axes

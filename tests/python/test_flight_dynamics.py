@@ -292,3 +292,22 @@ def test_cli_prints_derivatives_and_modes(capsys):
     assert "stability derivatives" in out and "Dutch roll" in out and "phugoid" in out
     assert main(["flight-dynamics", "uh60a", "--set", "trim.max_iterations=1"]) == 2
     assert "residuals by equation" in capsys.readouterr().err
+
+
+def test_flight_dynamics_plots(uh60_hover, uh60_cruise):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from rotorcraft import plots
+    ax = plots.flight_modes_vs_speed([uh60_hover, uh60_cruise])
+    labels = {t.get_text() for t in ax.get_legend().get_texts()}
+    assert {"phugoid", "Dutch roll", "hover pitch oscillation"} <= labels
+    am, ap = plots.bode(uh60_cruise, "theta", "longitudinal_stick")
+    assert len(am.get_lines()) >= 1 and ap.get_ylabel() == "phase (deg)"
+    r = rc.transient(uh60_cruise, {"longitudinal_stick": rc.inputs.doublet(0.5, 0.2, 0.5)},
+                     1.0, 0.05)
+    axes = plots.time_history([r, r], labels=["a", "b"])
+    assert len(axes) == 4 and len(axes[0].get_lines()) == 2
+    with pytest.raises(ValueError, match="states"):
+        plots.time_history(r, ["alpha"])
+    plt.close("all")
