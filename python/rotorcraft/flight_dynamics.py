@@ -423,14 +423,11 @@ class FlightDynamics:
             longitudinal = max(share.get(k, 0.0) for k in ("u", "w", "q", "theta"))
             return "phugoid" if u >= longitudinal else "short period"
         axis = max(energy, key=energy.get)
-        if axis == "heave":
-            return "heave subsidence"
-        if axis == "pitch":
-            return "pitch subsidence"
+        kind = "subsidence" if s.real < 0 else "divergence"  # a real root's growth is named
         if not hover and abs(s) < 0.3 and energy["roll"] > 0.05 * lat and \
-                energy["yaw"] > 0.05 * lat:
+                energy["yaw"] > 0.05 * lat and axis in ("roll", "yaw"):
             return "spiral"
-        return "roll subsidence" if axis == "roll" else "yaw subsidence"
+        return f"{axis} {kind}"
 
     # --- transfer functions ---------------------------------------------------------------
     def transfer_function(self, output: str, input: str, partition: str = "coupled"

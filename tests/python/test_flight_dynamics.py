@@ -311,3 +311,19 @@ def test_flight_dynamics_plots(uh60_hover, uh60_cruise):
     with pytest.raises(ValueError, match="states"):
         plots.time_history(r, ["alpha"])
     plt.close("all")
+
+
+@pytest.mark.parametrize("name", ["tandem", "tiltrotor", "side_by_side", "coaxial"])
+def test_every_aircraft_example_has_a_flight_dynamics_model(name):
+    # Every configuration trims, takes its derivatives and names all nine roots (one zero for
+    # the heading); a positive real root is a divergence, never a subsidence.
+    fd = rc.flight_dynamics(rc.examples.load(name))
+    e = fd.eigen()
+    assert (e["mode"] == "heading").sum() == 1
+    for mode, ev in zip(e["mode"], e["eigenvalue"]):
+        if "subsidence" in mode:
+            assert ev.real < 0
+        if "divergence" in mode:
+            assert ev.real > 0
+    D = fd.derivatives["dimensional"]
+    assert np.all(np.isfinite(D.values))
