@@ -106,6 +106,10 @@ CaseStability stability_problem(const Case& c, const Monitor& monitor) {
       out.message = trim_report(s);
       return out;
     }
+    // Free flight: the steady hub force in the blade linearisation's units (the blades' sum:
+    // pi times the rotor coefficients, rotor_solver.cpp).
+    p.support.steady_force =
+        std::numbers::pi * Eigen::Vector3d(s.hub.CH, s.hub.CY, s.hub.CT);
     nominal.model = s.periodic.model;
     nominal.modes = s.periodic.modes;
     nominal.trim = {s.periodic.condition, s.periodic.harmonics};

@@ -133,6 +133,21 @@ CoupledEquations assemble(const CouplingModel& model, double psi,
   e.A2.bottomRightCorner(nS, nS) += support.M;
   e.A1.bottomRightCorner(nS, nS) += support.C;
   e.A0.bottomRightCorner(nS, nS) += support.K;
+  if (support.free_flight && nS) {
+    // The steady hub force turns with the body: the translations' rows get -(alpha x F0), alpha
+    // the body's rotation, alpha x F0 = -[F0]x alpha. Only the translations: on the rotations
+    // the tilted force's moment about the c.g. and that of the hub's displacement add up to
+    // alpha x (the steady moment about the c.g.), zero at trim (docs/theory/flight-dynamics.md).
+    Eigen::Matrix3d F0x;
+    const Eigen::Vector3d& F0 = support.steady_force;
+    F0x << 0, -F0.z(), F0.y(), F0.z(), 0, -F0.x(), -F0.y(), F0.x(), 0;
+    Eigen::MatrixXd cF = c.topRows(3);
+    for (int i = 0; i < nS; ++i)
+      if (i >= static_cast<int>(support.dofs.size()) ||
+          static_cast<int>(support.dofs[static_cast<std::size_t>(i)]) >= 3)
+        cF.col(i).setZero();  // a rotation's (or drive train's) row
+    e.A0.bottomRightCorner(nS, nS) += cF.transpose() * F0x * c.bottomRows(3);
+  }
   if (governed) {
     // dtheta = out_z z_g + out_x x_S + out_v x_S': the throttle's torque on the support's
     // degrees of freedom is on the right-hand side (-), the collective's blade terms on the left.

@@ -15,8 +15,8 @@ constexpr double kM11PittPeters = 8.0 / (3.0 * pi);
 constexpr double kM11PetersHaQuang = 128.0 / (75.0 * pi);
 constexpr double kMCyclic = 16.0 / (45.0 * pi);
 
-constexpr std::array<std::string_view, 5> kNames = [] {
-  std::array<std::string_view, 5> names{};
+constexpr std::array<std::string_view, 6> kNames = [] {
+  std::array<std::string_view, 6> names{};
   for (const auto& [name, value] : enum_names(InflowDynamicsModel{}).values)
     names[static_cast<std::size_t>(value)] = name;
   return names;
@@ -44,7 +44,7 @@ double ground_slope(const InflowDynamicsInput& in, double V_T) {
 
 }  // namespace
 
-const std::array<std::string_view, 5>& inflow_dynamics_model_names() { return kNames; }
+const std::array<std::string_view, 6>& inflow_dynamics_model_names() { return kNames; }
 
 std::string_view inflow_dynamics_model_name(InflowDynamicsModel model) {
   return kNames[static_cast<std::size_t>(model)];
@@ -124,6 +124,11 @@ InflowDynamics inflow_dynamics(InflowDynamicsModel model, const InflowDynamicsIn
       d.T = d.L * M.asDiagonal();  // M z' + L^-1 z = c  =>  L M z' + z = L c
       break;
     }
+    case InflowDynamicsModel::uniform:
+      // The thrust's momentum gain alone, quasistatic: the inflow a uniform-inflow rotor
+      // solution re-converges to (no first harmonics from the moments).
+      d.L << d.dl_dT, 0, 0, in.kappa_x * d.dl_dT, 0, 0, in.kappa_y * d.dl_dT, 0, 0;
+      break;
     case InflowDynamicsModel::off:
       break;
   }

@@ -26,7 +26,7 @@ namespace rotorcraft::stability {
 
 // The case-file names (key stability.inflow_dynamics), in enum order: the enum and its names are
 // declared once in stability_options.hpp ("momentum" is the seed's model).
-const std::array<std::string_view, 5>& inflow_dynamics_model_names();
+const std::array<std::string_view, 6>& inflow_dynamics_model_names();
 std::string_view inflow_dynamics_model_name(InflowDynamicsModel model);
 // Throws InputError naming stability.inflow_dynamics, the value and the allowed names.
 InflowDynamicsModel parse_inflow_dynamics_model(std::string_view name);

@@ -63,7 +63,8 @@ class Analysis {
     axial_ = std::abs(c.flight.mu_x) < 1e-12 && std::abs(c.flight.mu_y) < 1e-12;
     symmetric_ = p.identical && N >= 3 && coords_.is_multiblade();
     // Quasistatic sets (seed section 3.3).
-    inflow_quasistatic_ = p.inflow.model == InflowDynamicsModel::quasistatic;
+    inflow_quasistatic_ = p.inflow.model == InflowDynamicsModel::quasistatic ||
+                          p.inflow.model == InflowDynamicsModel::uniform;
     const rotor::ModalBlade* modes = b0.modes.get();
     for (QuasistaticSet s : p.options.quasistatic) {
       if (s == QuasistaticSet::inflow) inflow_quasistatic_ = true;

@@ -21,7 +21,7 @@ enum class StabilityMethod { automatic, constant, floquet };
 enum class RotorCoordinates { automatic, multiblade, individual };
 // The dynamic-inflow model of the perturbation inflow lambda_u + lambda_x r cos + lambda_y r sin
 // (seed section 3.1; docs/theory/dynamic-inflow.md).
-enum class InflowDynamicsModel { off, quasistatic, momentum, pitt_peters, peters_haquang };
+enum class InflowDynamicsModel { off, quasistatic, momentum, pitt_peters, peters_haquang, uniform };
 // Sets of degrees of freedom that may be made quasistatic (seed section 3.3).
 enum class QuasistaticSet { inflow, pitch, torsion, rotor };
 // The support's degrees of freedom, in the rotor's shaft axes (x aft, y toward psi = 90 deg,
@@ -41,12 +41,13 @@ constexpr auto enum_names(RotorCoordinates) {
 }
 constexpr auto enum_names(InflowDynamicsModel) {
   using enum InflowDynamicsModel;
-  return options::EnumNames<InflowDynamicsModel, 5>{"InflowDynamicsModel",
+  return options::EnumNames<InflowDynamicsModel, 6>{"InflowDynamicsModel",
                                                    {{{"off", off},
                                                      {"quasistatic", quasistatic},
                                                      {"momentum", momentum},
                                                      {"pitt_peters", pitt_peters},
-                                                     {"peters_haquang", peters_haquang}}}};
+                                                     {"peters_haquang", peters_haquang},
+                                                     {"uniform", uniform}}}};
 }
 constexpr auto enum_names(QuasistaticSet) {
   using enum QuasistaticSet;
@@ -92,8 +93,9 @@ void visit_fields(StabilityOptions& o, V& v) {
             .note = "`momentum`: the seed's model (time constants tau_L, tau_M, momentum gains; "
                     "in ground effect, `operating.height_over_R`, the height term d lambda / d z); "
                     "`pitt_peters`, `peters_haquang`: their apparent-mass and gain matrices; "
-                    "`quasistatic`: the momentum gains without lag; `off`: no perturbation "
-                    "inflow (docs/theory/dynamic-inflow.md)"});
+                    "`quasistatic`: the momentum gains without lag; `uniform`: the thrust's gain "
+                    "alone, without lag (what a uniform-inflow rotor solution does when "
+                    "re-solved); `off`: no perturbation inflow (docs/theory/dynamic-inflow.md)"});
   v.special("quasistatic", o.quasistatic,
             {.doc = "degrees of freedom treated as quasistatic, a list",
              .cross = "names from inflow, pitch, torsion, rotor, each once",
@@ -121,6 +123,9 @@ struct SupportOptions {
   std::array<double, 6> stiffness = {unset, unset, unset, unset, unset, unset};
   std::array<double, 6> damping = {unset, unset, unset, unset, unset, unset};
   double pivot_below_hub = 0.0;  // m
+  // The support is the aircraft in free flight (seed Part II section 3.3, the coupled rotor-body
+  // model): translations of its c.g. in inertial axes, rotations about the c.g.
+  bool free_flight = false;
 };
 
 template <class V>
@@ -147,6 +152,14 @@ void visit_fields(SupportOptions& o, V& v) {
   per_dof("damping", o.damping, "N s/m", "N m s/rad", "support damper (N s/m or N m s/rad)");
   v.number("pivot_below_hub", o.pivot_below_hub,
            {.unit = "m", .doc = "distance of the roll and pitch pivot below the hub in m"});
+  v.boolean("free_flight", o.free_flight,
+            {.doc = "true: the support is the aircraft's body in free flight",
+             .note = "translations of the c.g. in inertial axes and rotations about it "
+                     "(pivot_below_hub: the hub's height above the c.g.), masses the airframe's "
+                     "without the blades, no springs needed: the steady rotor force turns with "
+                     "the body (the thrust tilt of a rolling or pitching body), the weight does "
+                     "not, and the body is in moment equilibrium at trim "
+                     "(docs/theory/flight-dynamics.md, coupled rotor-body model)"});
 }
 
 }  // namespace rotorcraft::stability

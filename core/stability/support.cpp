@@ -50,6 +50,7 @@ SupportModel support_model(const SupportOptions& o, double rho, double R, double
                                 " is not in support.degrees_of_freedom");
   }
   s.governor.throttle.setZero(n);
+  s.free_flight = o.free_flight;
   return s;
 }
 

@@ -43,6 +43,11 @@ struct SupportModel {
   Eigen::MatrixXd M, C, K;         // n_S x n_S
   Eigen::MatrixXd c;               // 6 x n_S
   GovernorModel governor;
+  // Free flight: the rotor's steady hub force (shaft axes, the blades' sum in the blade
+  // linearisation's units, pi (C_H, C_Y, C_T)), which turns with the body: a rotation alpha of
+  // the body adds alpha x F0 to the force on its translations.
+  bool free_flight = false;
+  Eigen::Vector3d steady_force = Eigen::Vector3d::Zero();
   int size() const { return static_cast<int>(M.rows()); }
 };
 
