@@ -129,3 +129,37 @@ def test_rotor_states_recover_the_body_modes_and_change_the_roll():
     assert roll_q
     roll_f = [s for lab, s in zip(full.labels, full.eigenvalues) if lab == "body roll"]
     assert roll_f and all(abs(s.imag) > 2.0 for s in roll_f)
+
+
+def _air_resonance_case(rpm: float, free: bool) -> dict:
+    """The seed's soft-inplane hingeless model rotor (3 blades, lag 0.7/rev region) without
+    its lag damper, in hover, on its gimbal body made free (free flight: x, y with an 8 kg
+    body, roll and pitch about the pivot, no springs) or on a fixed hub."""
+    c = rc.examples.load("seed_ground_resonance")
+    c["rotor"]["rpm"] = rpm
+    c["rotor"]["hub"]["lag_damper"] = 0.0
+    if free:
+        c["support"] = {"free_flight": True, "degrees_of_freedom": ["x", "y", "roll", "pitch"],
+                        "mass": {"x": 8.0, "y": 8.0, "roll": 0.180, "pitch": 0.633},
+                        "pivot_below_hub": 0.2433}
+    else:
+        c.pop("support")
+    return c
+
+
+def _regressing_lag(c: dict) -> complex:
+    r = rc.stability(c)
+    assert r.converged, r.message
+    (s,) = [s for lab, s in zip(r.labels, r.eigenvalues) if lab == "regressing lag"]
+    return s
+
+
+def test_air_resonance_of_a_soft_inplane_hingeless_rotor():
+    # Air resonance: in free flight the regressing lag, its frequency passing the body's
+    # roll-flap mode (about 13 rad/s) near 600-700 rpm, is destabilised; on a fixed hub it stays
+    # stable (its aerodynamic damping alone). Measured real parts (1/s): fixed hub -0.05 at
+    # 640 rpm; free flight -0.03 at 500 rpm, +0.01 at 640 rpm, -0.01 at 740 rpm.
+    assert _regressing_lag(_air_resonance_case(640.0, free=False)).real < -0.02
+    unstable = _regressing_lag(_air_resonance_case(640.0, free=True))
+    assert unstable.real > 0.0 and 12.0 < unstable.imag < 20.0
+    assert _regressing_lag(_air_resonance_case(500.0, free=True)).real < 0.0
