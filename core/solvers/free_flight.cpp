@@ -702,6 +702,12 @@ AircraftSolution solve_aircraft(const AircraftProblem& p, bool trimmed, const Mo
 
 namespace {
 
+// x of the perturbed evaluations: the trim's variables (evaluate's layout).
+void check_trim_variables(const Eigen::VectorXd& x) {
+  require(x.size() == pilot_controls + 2 || x.size() == pilot_controls + 3, "trim variables",
+          static_cast<double>(x.size()), "the pilot controls, pitch and roll [, flight path]");
+}
+
 PerturbedLoads loads_of(const AircraftSolution& s, const SolveInfo& info) {
   PerturbedLoads l;
   l.info = info;
@@ -727,10 +733,7 @@ struct PerturbationEvaluator::Impl {
 };
 
 PerturbationEvaluator::PerturbationEvaluator(const AircraftProblem& p, const Eigen::VectorXd& x)
-    : impl_(std::make_unique<Impl>(p, x)) {
-  require(x.size() == pilot_controls + 2 || x.size() == pilot_controls + 3, "trim variables",
-          static_cast<double>(x.size()), "the pilot controls, pitch and roll [, flight path]");
-}
+    : impl_((check_trim_variables(x), std::make_unique<Impl>(p, x))) {}
 
 PerturbationEvaluator::~PerturbationEvaluator() = default;
 
@@ -744,8 +747,7 @@ PerturbedLoads PerturbationEvaluator::evaluate(const MotionPerturbation& d,
 std::vector<PerturbedLoads> perturbed_loads(const AircraftProblem& p, const Eigen::VectorXd& x,
                                             const std::vector<MotionPerturbation>& perturbations,
                                             const Monitor& monitor) {
-  require(x.size() == pilot_controls + 2 || x.size() == pilot_controls + 3, "trim variables",
-          static_cast<double>(x.size()), "the pilot controls, pitch and roll [, flight path]");
+  check_trim_variables(x);
   const std::size_t n = perturbations.size();
   std::vector<PerturbedLoads> out(n);
   // The unperturbed evaluation: every perturbation's warm start (rotor states and, with vortex

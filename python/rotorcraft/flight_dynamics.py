@@ -19,8 +19,8 @@ the model (degrees where a name ends in ``_deg``), gusts as the air's velocity i
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -38,9 +38,6 @@ OUTPUTS = ("X", "Y", "Z", "L", "M", "N")
 LONGITUDINAL = ("u", "w", "q", "theta")
 LATERAL = ("v", "p", "r", "phi", "psi")
 PARTITIONS = {"coupled": STATES, "longitudinal": LONGITUDINAL, "lateral": LATERAL}
-_UNITS = {"u": "m/s", "v": "m/s", "w": "m/s", "p": "rad/s", "q": "rad/s", "r": "rad/s",
-          "phi": "rad", "theta": "rad", "psi": "rad"}
-
 
 class TrimFailedError(RuntimeError):
     """The case did not trim: no derivatives are taken about an unconverged state."""
@@ -135,6 +132,7 @@ class FlightDynamics:
         self.mixing = mixing          # T_C: individual controls x pilot controls (rad/rad)
         self.control_names = control_names
         core = case.to_core()
+        self._core_case = core  # converted once: the normalisation reads it too
         self.mass = float(core.aircraft.mass)
         I = core.aircraft.inertia
         self.inertia = np.array([[I.Ixx, 0.0, -I.Ixz], [0.0, I.Iyy, 0.0],
@@ -190,7 +188,7 @@ class FlightDynamics:
         """Factors that turn the dimensional derivatives into the seed's normalised ones: the
         loads over (1/2 N I_b) Omega^2 (forces times R), the inputs over Omega R (velocities)
         and Omega (rates); controls in rad."""
-        core = self.case.to_core()
+        core = self._core_case
         rotors = core.rotors if len(core.rotors) else [core.rotor]
         first = rotors[0]
         rho = float(core.environment.density)
@@ -249,14 +247,12 @@ class FlightDynamics:
             e = np.zeros(2)
             e[j] = h
             A[6:9, 6 + j] = (_euler_rates(ang + e, w0) - _euler_rates(ang - e, w0)) / (2 * h)
-        scale = np.concatenate([np.full(3, 1.0 / m), np.zeros(3)])
         def forcing(names):
             F = self._columns(names, part)
             out = np.zeros((9, len(names)))
             out[0:3] = F[:3] / m
             out[3:6] = Iinv @ F[3:]
             return out
-        del scale
         B = forcing(self.control_names)
         Bp = B @ self.mixing
         BG = forcing(GUSTS)
@@ -273,8 +269,7 @@ class FlightDynamics:
         states = self.states(partition)
         idx = [STATES.index(s) for s in states]
         A, B, Bp, BG = self.system_matrices(part)
-        names, cols = self._inputs(inputs, B, Bp, BG)
-        del names
+        cols = self._input_columns(self.input_list(inputs), B, Bp, BG)
         Ap = A[np.ix_(idx, idx)]
         Bs = cols[idx]
         return Ap, Bs, np.eye(len(idx)), np.zeros((len(idx), Bs.shape[1]))
@@ -286,30 +281,30 @@ class FlightDynamics:
         return list(PARTITIONS[partition])
 
     def input_list(self, inputs: str | Sequence[str] = "pilot") -> list[str]:
-        A, B, Bp, BG = self.system_matrices()
-        return self._inputs(inputs, B, Bp, BG)[0]
+        """The input names `inputs` stands for (``pilot``, ``individual``, ``gust`` or names),
+        checked. Raises ValueError naming a bad one."""
+        if isinstance(inputs, str):
+            groups = {"pilot": list(PILOT_CONTROLS), "individual": list(self.control_names),
+                      "gust": list(GUSTS)}
+            names = groups.get(inputs, [inputs])
+        else:
+            names = list(inputs)
+        valid = list(PILOT_CONTROLS) + ["throttle_stick"] + list(self.control_names) + \
+            list(GUSTS)
+        for n in names:
+            if n not in valid:
+                raise ValueError(f"inputs: got {n!r}; expected 'pilot', 'individual', 'gust' "
+                                 f"or names from {sorted(valid)}")
+        return names
 
-    def _inputs(self, inputs, B, Bp, BG) -> tuple[list[str], np.ndarray]:
+    def _input_columns(self, names: Sequence[str], B: np.ndarray, Bp: np.ndarray,
+                       BG: np.ndarray) -> np.ndarray:
+        """The forcing columns (9 x len(names)) of checked input names."""
         pilot = list(PILOT_CONTROLS) + ["throttle_stick"]
         table = {**{n: Bp[:, k] for k, n in enumerate(pilot)},
                  **{n: B[:, k] for k, n in enumerate(self.control_names)},
                  **{n: BG[:, k] for k, n in enumerate(GUSTS)}}
-        if isinstance(inputs, str):
-            if inputs == "pilot":
-                names = list(PILOT_CONTROLS)
-            elif inputs == "individual":
-                names = list(self.control_names)
-            elif inputs == "gust":
-                names = list(GUSTS)
-            else:
-                names = [inputs]
-        else:
-            names = list(inputs)
-        for n in names:
-            if n not in table:
-                raise ValueError(f"inputs: got {n!r}; expected 'pilot', 'individual', 'gust' "
-                                 f"or names from {sorted(table)}")
-        return names, np.stack([table[n] for n in names], axis=1)
+        return np.stack([table[n] for n in names], axis=1)
 
     # --- modes ----------------------------------------------------------------------------
     def eigen(self, partition: str = "coupled") -> Any:
@@ -461,7 +456,7 @@ class FlightDynamics:
             omega = np.logspace(-2, 2, 400)
         w = np.atleast_1d(np.asarray(omega, float))
         if not np.all(np.isfinite(w)) or np.any(w <= 0):
-            raise ValueError(f"omega: expected positive finite frequencies in rad/s")
+            raise ValueError("omega: expected positive finite frequencies in rad/s")
         A, B, C, _ = self.state_space(partition, [input])
         states = self.states(partition)
         if output not in states:

@@ -27,7 +27,6 @@ import copy
 import math
 
 import numpy as np
-import pytest
 
 import rotorcraft as rc
 
